@@ -1,0 +1,239 @@
+// Spatial inertias, the mass matrix (composite rigid bodies), Newton-Euler inverse dynamics,
+// bias and gravity forces. All spatial quantities are in world axes about the base origin, so
+// composite inertias are plain sums and joint motion axes come straight from the rotations.
+#include "code_writer.hpp"
+#include "emit.hpp"
+
+namespace pact::codegen {
+namespace {
+
+std::string at(const std::string& m, int r, int k) {
+  return m + "(" + std::to_string(r) + ", " + std::to_string(k) + ")";
+}
+
+void emit_spatial_inertias(CodeWriter& w, const EmitContext& c) {
+  const auto& t = c.tree;
+  w.open("void spatial_inertias(Data& d)");
+  w.line("const Vector3& pB = d.body_position_m[0];");
+  for (std::size_t k = 0; k < t.bodies.size(); ++k) {
+    const Body& b = t.bodies[k];
+    const Eigen::Matrix3d& I = b.inertia_kgm2;
+    w.open("");
+    w.line("// body ", k, ": ", b.link, ", ", literal(b.mass_kg), " kg");
+    w.line("const Matrix3& R = d.body_rotation[", k, "];");
+    w.line("SpatialInertia& s = d.body_inertia[", k, "];");
+    w.line("s.mass_kg = ", literal(b.mass_kg), ";");
+    w.line("Vector3 c;  // CoM relative to the base origin, world axes");
+    for (int r = 0; r < 3; ++r) {
+      std::vector<std::pair<double, std::string>> terms;
+      if (k > 0) terms.emplace_back(1.0, "(d.body_position_m[" + std::to_string(k) + "](" +
+                                             std::to_string(r) + ") - pB(" + std::to_string(r) + "))");
+      for (int i = 0; i < 3; ++i) terms.emplace_back(b.com_m(i), at("R", r, i));
+      w.line("c(", r, ") = ", linear_combination(terms), ";");
+    }
+    w.line("s.first_moment_kgm = s.mass_kg * c;");
+    // T = R * I (I constant), then W = T * R^T, symmetric.
+    for (int r = 0; r < 3; ++r) {
+      for (int k2 = 0; k2 < 3; ++k2) {
+        std::vector<std::pair<double, std::string>> terms;
+        for (int i = 0; i < 3; ++i) terms.emplace_back(I(i, k2), at("R", r, i));
+        w.line("const double t", r, k2, " = ", linear_combination(terms), ";");
+      }
+    }
+    w.line("const double cc = c.squaredNorm();");
+    for (int r = 0; r < 3; ++r) {
+      for (int k2 = r; k2 < 3; ++k2) {
+        std::string rot;
+        for (int i = 0; i < 3; ++i) {
+          rot += (i ? " + " : "") + std::string("t") + std::to_string(r) + std::to_string(i) +
+                 " * " + at("R", k2, i);
+        }
+        const std::string parallel =
+            std::string("s.mass_kg * (") + (r == k2 ? "cc - " : "-") + "c(" + std::to_string(r) +
+            ") * c(" + std::to_string(k2) + "))";
+        w.line("s.rotational_kgm2(", r, ", ", k2, ") = ", rot, " + ", parallel, ";");
+        if (r != k2) w.line("s.rotational_kgm2(", k2, ", ", r, ") = s.rotational_kgm2(", r, ", ", k2, ");");
+      }
+    }
+    w.close();
+  }
+  w.close();
+}
+
+// Motion subspaces S = [z; r x z] of every joint, world axes about the base origin.
+void emit_motion_axes(CodeWriter& w, const EmitContext& c) {
+  w.line("std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis");
+  for (int k = 1; k < static_cast<int>(c.tree.bodies.size()); ++k) {
+    w.line("Sw[", k, "] = d.body_rotation[", k, "].col(2);");
+    w.line("Sv[", k, "] = (d.body_position_m[", k, "] - d.body_position_m[0]).cross(Sw[", k, "]);");
+  }
+}
+
+void emit_mass_matrix(CodeWriter& w, const EmitContext& c) {
+  const auto& t = c.tree;
+  w.open("void mass_matrix(Data& d)");
+  w.line("auto& Ic = d.composite_inertia;");
+  w.line("Ic = d.body_inertia;");
+  for (auto it = t.topological.rbegin(); it != t.topological.rend(); ++it) {
+    const int k = *it;
+    if (k == 0) continue;
+    const int p = t.bodies[k].parent;
+    w.line("add(Ic[", p, "], Ic[", k, "]);");
+  }
+  w.line("MassMatrix& M = d.mass_matrix;");
+  emit_motion_axes(w, c);
+  w.open("");
+  w.line("// base block: [m 1, -h^; h^, I] in the order [linear; angular]");
+  w.line("const SpatialInertia& s = Ic[0];");
+  w.line("const Vector3& h = s.first_moment_kgm;");
+  w.line("M.block<3, 3>(0, 0) = s.mass_kg * Matrix3::Identity();");
+  w.line("M.block<3, 3>(0, 3) << 0.0, h.z(), -h.y(), -h.z(), 0.0, h.x(), h.y(), -h.x(), 0.0;");
+  w.line("M.block<3, 3>(3, 0) = M.block<3, 3>(0, 3).transpose();");
+  w.line("M.block<3, 3>(3, 3) = s.rotational_kgm2;");
+  w.close();
+  for (std::size_t i = 1; i < t.topological.size(); ++i) {
+    const int k = t.topological[i];
+    const int col = EmitContext::dof_of(k);
+    w.open("");
+    w.line("// ", t.bodies[k].joint, ": momentum of the subtree moved by a unit joint rate");
+    w.line("const SpatialInertia& s = Ic[", k, "];");
+    w.line("const Vector3 n = s.rotational_kgm2 * Sw[", k, "] + s.first_moment_kgm.cross(Sv[", k,
+           "]);");
+    w.line("const Vector3 f = s.mass_kg * Sv[", k, "] - s.first_moment_kgm.cross(Sw[", k, "]);");
+    for (int a : c.joint_chain(k)) {
+      const int row = EmitContext::dof_of(a);
+      w.line("M(", row, ", ", col, ") = Sw[", a, "].dot(n) + Sv[", a, "].dot(f);");
+      if (row != col) w.line("M(", col, ", ", row, ") = M(", row, ", ", col, ");");
+    }
+    w.line("M.block<3, 1>(0, ", col, ") = f;");
+    w.line("M.block<3, 1>(3, ", col, ") = n;");
+    w.line("M.block<1, 3>(", col, ", 0) = f.transpose();");
+    w.line("M.block<1, 3>(", col, ", 3) = n.transpose();");
+    w.close();
+  }
+  w.close();
+}
+
+// Recursive Newton-Euler with the gravity trick (the base accelerates up at g). With
+// kWithAcceleration false, dnu is taken as zero: h(q, nu).
+void emit_rnea(CodeWriter& w, const EmitContext& c) {
+  const auto& t = c.tree;
+  w.line("template <bool kWithAcceleration>");
+  w.open("void rnea(const DofVector& dnu, const Data& d, DofVector& tau)");
+  emit_motion_axes(w, c);
+  w.line("std::array<Vector3, kNumBodies> Vw, Vv, Aw, Av, Fn, Ff;  // spatial [angular; linear]");
+  w.line("// base: spatial velocity about the (fixed) point at the base origin, and acceleration");
+  w.line("Vw[0] = d.body_angular_velocity_rad_s[0];");
+  w.line("Vv[0] = d.body_origin_velocity_m_s[0];");
+  w.line("Aw[0].setZero();");
+  w.line("Av[0] = -Vw[0].cross(Vv[0]) + Vector3(0.0, 0.0, kGravity_m_s2);");
+  w.open("if constexpr (kWithAcceleration)");
+  w.line("Aw[0] += dnu.segment<3>(3);");
+  w.line("Av[0] += dnu.head<3>();");
+  w.close();
+  for (std::size_t i = 1; i < t.topological.size(); ++i) {
+    const int k = t.topological[i];
+    const int p = t.bodies[k].parent;
+    const int dof = EmitContext::dof_of(k);
+    w.open("");
+    w.line("// ", t.bodies[k].joint);
+    w.line("const double qd = d.nu(", dof, ");");
+    w.line("Vw[", k, "] = Vw[", p, "] + Sw[", k, "] * qd;");
+    w.line("Vv[", k, "] = Vv[", p, "] + Sv[", k, "] * qd;");
+    w.line("Aw[", k, "] = Aw[", p, "] + Vw[", p, "].cross(Sw[", k, "]) * qd;");
+    w.line("Av[", k, "] = Av[", p, "] + (Vw[", p, "].cross(Sv[", k, "]) + Vv[", p, "].cross(Sw[", k,
+           "])) * qd;");
+    w.open("if constexpr (kWithAcceleration)");
+    w.line("Aw[", k, "] += Sw[", k, "] * dnu(", dof, ");");
+    w.line("Av[", k, "] += Sv[", k, "] * dnu(", dof, ");");
+    w.close();
+    w.close();
+  }
+  w.open("for (int k = 0; k < kNumBodies; ++k)");
+  w.line("const SpatialInertia& s = d.body_inertia[k];");
+  w.line("// momentum I V, then force I A + V x* (I V)");
+  w.line("const Vector3 pn = s.rotational_kgm2 * Vw[k] + s.first_moment_kgm.cross(Vv[k]);");
+  w.line("const Vector3 pf = s.mass_kg * Vv[k] - s.first_moment_kgm.cross(Vw[k]);");
+  w.line("Fn[k] = s.rotational_kgm2 * Aw[k] + s.first_moment_kgm.cross(Av[k]) + Vw[k].cross(pn) +");
+  w.line("        Vv[k].cross(pf);");
+  w.line("Ff[k] = s.mass_kg * Av[k] - s.first_moment_kgm.cross(Aw[k]) + Vw[k].cross(pf);");
+  w.close();
+  for (auto it = t.topological.rbegin(); it != t.topological.rend(); ++it) {
+    const int k = *it;
+    if (k == 0) continue;
+    const int p = t.bodies[k].parent;
+    w.line("tau(", EmitContext::dof_of(k), ") = Sw[", k, "].dot(Fn[", k, "]) + Sv[", k, "].dot(Ff[", k,
+           "]);");
+    w.line("Fn[", p, "] += Fn[", k, "];");
+    w.line("Ff[", p, "] += Ff[", k, "];");
+  }
+  w.line("tau.head<3>() = Ff[0];");
+  w.line("tau.segment<3>(3) = Fn[0];");
+  w.close();
+}
+
+void emit_gravity(CodeWriter& w, const EmitContext& c) {
+  const auto& t = c.tree;
+  w.open("void gravity_forces(Data& d)");
+  w.line("// g(q) = -(generalized force of gravity): subtree mass and first moment suffice");
+  emit_motion_axes(w, c);
+  w.line("std::array<double, kNumBodies> m;");
+  w.line("std::array<Vector3, kNumBodies> h;");
+  w.open("for (int k = 0; k < kNumBodies; ++k)");
+  w.line("m[k] = d.body_inertia[k].mass_kg;");
+  w.line("h[k] = d.body_inertia[k].first_moment_kgm;");
+  w.close();
+  w.line("const Vector3 up(0.0, 0.0, kGravity_m_s2);");
+  for (auto it = t.topological.rbegin(); it != t.topological.rend(); ++it) {
+    const int k = *it;
+    if (k == 0) continue;
+    const int p = t.bodies[k].parent;
+    w.line("d.gravity_forces(", EmitContext::dof_of(k), ") = Sw[", k, "].dot(h[", k,
+           "].cross(up)) + Sv[", k, "].dot(m[", k, "] * up);");
+    w.line("m[", p, "] += m[", k, "];");
+    w.line("h[", p, "] += h[", k, "];");
+  }
+  w.line("d.gravity_forces.head<3>() = m[0] * up;");
+  w.line("d.gravity_forces.segment<3>(3) = h[0].cross(up);");
+  w.close();
+}
+
+}  // namespace
+
+std::string emit_dynamics_source(const EmitContext& c) {
+  CodeWriter w(c.banner_for("Spatial inertias, mass matrix (CRBA), inverse dynamics (RNEA), "
+                            "bias and gravity forces."));
+  w.line("#include \"", c.file("algorithms.hpp"), "\"");
+  w.blank();
+  w.open_namespace(c.ns());
+  w.open_namespace("");
+  w.blank();
+  w.open("inline void add(SpatialInertia& to, const SpatialInertia& from)");
+  w.line("to.mass_kg += from.mass_kg;");
+  w.line("to.first_moment_kgm += from.first_moment_kgm;");
+  w.line("to.rotational_kgm2 += from.rotational_kgm2;");
+  w.close();
+  w.blank();
+  emit_rnea(w, c);
+  w.blank();
+  w.line("}  // namespace");
+  w.blank();
+  emit_spatial_inertias(w, c);
+  w.blank();
+  emit_mass_matrix(w, c);
+  w.blank();
+  w.open("void bias_forces(Data& d)");
+  w.line("rnea<false>(d.nu, d, d.bias_forces);");
+  w.close();
+  w.blank();
+  w.open("void inverse_dynamics(const DofVector& dnu, Data& d, DofVector& tau)");
+  w.line("rnea<true>(dnu, d, tau);");
+  w.close();
+  w.blank();
+  emit_gravity(w, c);
+  w.blank();
+  w.close_namespace(c.ns());
+  return w.text();
+}
+
+}  // namespace pact::codegen

@@ -1,0 +1,18 @@
+# firmware/: depends on hal/ and the generated model code only (never ODE, SocketCAN, urdfdom,
+# sim_hal/ or a backend). Compiled without exceptions or RTTI.
+
+# A generated model: constant tables, the Data workspace and the specialized algorithms.
+# pact_add_model(<target> <folder> <name>) compiles <folder>/<name>_*.cpp.
+function(pact_add_model target folder name)
+  add_library(${target} STATIC
+    ${folder}/${name}_kinematics.cpp
+    ${folder}/${name}_dynamics.cpp
+    ${folder}/${name}_factorization.cpp
+    ${folder}/${name}_centroidal.cpp)
+  target_include_directories(${target} PUBLIC ${folder})
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen PRIVATE pact_firmware_flags)
+  # The generated code is straight-line arithmetic; -O3 pays off even in Debug builds' tests.
+  target_compile_options(${target} PRIVATE -O3)
+endfunction()
+
+pact_add_model(pact_model_pact_icub ${CMAKE_CURRENT_SOURCE_DIR}/model/pact_icub pact_icub)

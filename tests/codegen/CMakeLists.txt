@@ -1,0 +1,46 @@
+# Oracle tests of generated models (label: codegen). Needs urdfdom for the run-time reference.
+find_package(urdfdom REQUIRED)
+
+add_library(pact_reference STATIC ../reference/reference_model.cpp)
+target_include_directories(pact_reference PUBLIC ../reference PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(pact_reference PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} pact_warnings)
+target_compile_options(pact_reference PRIVATE -O2)
+
+# pact_model_test(<test> <model target> <namespace> <header> <urdf>)
+function(pact_model_test test model_target ns header urdf)
+  add_executable(${test} generated_model_test.cpp)
+  target_compile_definitions(${test} PRIVATE
+    PACT_TEST_MODEL_HEADER="${header}" PACT_TEST_MODEL_NS=${ns} PACT_TEST_URDF="${urdf}")
+  target_link_libraries(${test} PRIVATE ${model_target} pact_reference
+    pact_test_allocation_counter GTest::gtest_main pact_warnings)
+  gtest_discover_tests(${test} TEST_PREFIX "${test}." PROPERTIES LABELS codegen DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# pact's own model: the committed generated sources.
+pact_model_test(test_model_pact_icub pact_model_pact_icub pact::model::pact_icub
+  pact_icub_algorithms.hpp ${PROJECT_SOURCE_DIR}/codegen/robots/pact_icub/pact_icub.urdf)
+
+# The real iCub (213 links, 180 fixed joints, sensors, absent meshes), generated at build time.
+# It lives in ../shared beside the checkout; a user's clone has none, and the test then skips.
+set(PACT_ICUB_URDF "${PROJECT_SOURCE_DIR}/../shared/models/icub/iCubGenova04.urdf"
+    CACHE FILEPATH "The iCubGenova04 URDF the generator is tested on")
+if(EXISTS "${PACT_ICUB_URDF}")
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/icub_genova04)
+  set(names model.hpp data.hpp algorithms.hpp kinematics.cpp dynamics.cpp factorization.cpp
+      centroidal.cpp)
+  list(TRANSFORM names PREPEND ${out}/icub_genova04_ OUTPUT_VARIABLE generated)
+  add_custom_command(OUTPUT ${generated}
+    COMMAND pact_codegen --description ${CMAKE_CURRENT_SOURCE_DIR}/icub_genova04.model
+            --urdf ${PACT_ICUB_URDF} --output ${out}
+    DEPENDS pact_codegen ${CMAKE_CURRENT_SOURCE_DIR}/icub_genova04.model ${PACT_ICUB_URDF}
+    COMMENT "Generating the iCubGenova04 model")
+  pact_add_model(pact_model_icub_genova04 ${out} icub_genova04)
+  target_sources(pact_model_icub_genova04 PRIVATE ${generated})
+  pact_model_test(test_model_icub_genova04 pact_model_icub_genova04 pact::model::icub_genova04
+    icub_genova04_algorithms.hpp ${PACT_ICUB_URDF})
+else()
+  add_executable(test_model_icub_genova04 skipped_icub_test.cpp)
+  target_link_libraries(test_model_icub_genova04 PRIVATE GTest::gtest_main pact_warnings)
+  target_compile_definitions(test_model_icub_genova04 PRIVATE PACT_ICUB_URDF="${PACT_ICUB_URDF}")
+  gtest_discover_tests(test_model_icub_genova04 TEST_PREFIX "test_model_icub_genova04." PROPERTIES LABELS codegen)
+endif()

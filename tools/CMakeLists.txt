@@ -1,0 +1,3 @@
+# tools/: executables that wire a backend to the firmware, and host utilities.
+add_executable(pact_model_info model_info.cpp)
+target_link_libraries(pact_model_info PRIVATE pact_model_pact_icub pact_warnings)

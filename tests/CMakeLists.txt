@@ -10,3 +10,7 @@ target_link_libraries(pact_test_allocation_counter PRIVATE pact_warnings)
 if(PACT_WITH_HOST_TOOLS)
   add_subdirectory(codegen)
 endif()
+
+if(PACT_WITH_BENCHMARKS AND PACT_WITH_HOST_TOOLS)
+  add_subdirectory(bench)
+endif()

@@ -7,7 +7,6 @@
 namespace pact::codegen {
 
 std::string emit_centroidal_source(const EmitContext& c) {
-  const auto& t = c.tree;
   CodeWriter w(c.banner_for("Centre of mass, CoM Jacobian, centroidal momentum matrix and bias."));
   w.line("#include \"", c.file("algorithms.hpp"), "\"");
   w.blank();
@@ -36,15 +35,14 @@ std::string emit_centroidal_source(const EmitContext& c) {
   w.line("h[k] = d.body_inertia[k].first_moment_kgm;");
   w.close();
   w.line("constexpr double kInvMass = 1.0 / kTotalMass_kg;");
-  for (auto it = t.topological.rbegin(); it != t.topological.rend(); ++it) {
-    const int k = *it;
-    if (k == 0) continue;
-    const int p = t.bodies[k].parent;
-    w.line("J.col(", EmitContext::dof_of(k), ") = d.body_rotation[", k, "].col(2).cross(h[", k,
-           "] - m[", k, "] * (d.body_position_m[", k, "] - d.body_position_m[0])) * kInvMass;");
-    w.line("m[", p, "] += m[", k, "];");
-    w.line("h[", p, "] += h[", k, "];");
-  }
+  w.open("for (int i = kNumBodies - 1; i > 0; --i)");
+  w.line("const int k = kTopologicalOrder[i];");
+  w.line("const int p = kBodies[k].parent;");
+  w.line("const Vector3 r = d.body_position_m[k] - d.body_position_m[0];");
+  w.line("J.col(k + 5) = d.body_rotation[k].col(2).cross(h[k] - m[k] * r) * kInvMass;");
+  w.line("m[p] += m[k];");
+  w.line("h[p] += h[k];");
+  w.close();
   w.close();
   w.blank();
   w.open("void centroidal_matrix(Data& d)");

@@ -61,27 +61,27 @@ void emit_spatial_inertias(CodeWriter& w, const EmitContext& c) {
 }
 
 // Motion subspaces S = [z; r x z] of every joint, world axes about the base origin.
-void emit_motion_axes(CodeWriter& w, const EmitContext& c) {
+void emit_motion_axes(CodeWriter& w) {
   w.line("std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis");
-  for (int k = 1; k < static_cast<int>(c.tree.bodies.size()); ++k) {
-    w.line("Sw[", k, "] = d.body_rotation[", k, "].col(2);");
-    w.line("Sv[", k, "] = (d.body_position_m[", k, "] - d.body_position_m[0]).cross(Sw[", k, "]);");
-  }
+  w.open("for (int k = 1; k < kNumBodies; ++k)");
+  w.line("Sw[k] = d.body_rotation[k].col(2);");
+  w.line("Sv[k] = (d.body_position_m[k] - d.body_position_m[0]).cross(Sw[k]);");
+  w.close();
 }
 
+// The recursions below are loops over the constant topology: their bodies are the same for
+// every joint, and compact code keeps the whole tick in the instruction cache.
 void emit_mass_matrix(CodeWriter& w, const EmitContext& c) {
   const auto& t = c.tree;
   w.open("void mass_matrix(Data& d)");
   w.line("auto& Ic = d.composite_inertia;");
   w.line("Ic = d.body_inertia;");
-  for (auto it = t.topological.rbegin(); it != t.topological.rend(); ++it) {
-    const int k = *it;
-    if (k == 0) continue;
-    const int p = t.bodies[k].parent;
-    w.line("add(Ic[", p, "], Ic[", k, "]);");
-  }
+  w.open("for (int i = kNumBodies - 1; i > 0; --i)");
+  w.line("const int k = kTopologicalOrder[i];");
+  w.line("add(Ic[kBodies[k].parent], Ic[k]);");
+  w.close();
   w.line("MassMatrix& M = d.mass_matrix;");
-  emit_motion_axes(w, c);
+  emit_motion_axes(w);
   w.open("");
   w.line("// base block: [m 1, -h^; h^, I] in the order [linear; angular]");
   w.line("const SpatialInertia& s = Ic[0];");
@@ -91,36 +91,31 @@ void emit_mass_matrix(CodeWriter& w, const EmitContext& c) {
   w.line("M.block<3, 3>(3, 0) = M.block<3, 3>(0, 3).transpose();");
   w.line("M.block<3, 3>(3, 3) = s.rotational_kgm2;");
   w.close();
-  for (std::size_t i = 1; i < t.topological.size(); ++i) {
-    const int k = t.topological[i];
-    const int col = EmitContext::dof_of(k);
-    w.open("");
-    w.line("// ", t.bodies[k].joint, ": momentum of the subtree moved by a unit joint rate");
-    w.line("const SpatialInertia& s = Ic[", k, "];");
-    w.line("const Vector3 n = s.rotational_kgm2 * Sw[", k, "] + s.first_moment_kgm.cross(Sv[", k,
-           "]);");
-    w.line("const Vector3 f = s.mass_kg * Sv[", k, "] - s.first_moment_kgm.cross(Sw[", k, "]);");
-    for (int a : c.joint_chain(k)) {
-      const int row = EmitContext::dof_of(a);
-      w.line("M(", row, ", ", col, ") = Sw[", a, "].dot(n) + Sv[", a, "].dot(f);");
-      if (row != col) w.line("M(", col, ", ", row, ") = M(", row, ", ", col, ");");
-    }
-    w.line("M.block<3, 1>(0, ", col, ") = f;");
-    w.line("M.block<3, 1>(3, ", col, ") = n;");
-    w.line("M.block<1, 3>(", col, ", 0) = f.transpose();");
-    w.line("M.block<1, 3>(", col, ", 3) = n.transpose();");
-    w.close();
-  }
+  w.open("for (int k = 1; k < kNumBodies; ++k)");
+  w.line("// momentum of the subtree of joint k moved at unit rate, seen by every joint above it");
+  w.line("const SpatialInertia& s = Ic[k];");
+  w.line("const Vector3 n = s.rotational_kgm2 * Sw[k] + s.first_moment_kgm.cross(Sv[k]);");
+  w.line("const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw[k]);");
+  w.line("const int col = k + 5;");
+  w.open("for (int a = k; a > 0; a = kBodies[a].parent)");
+  w.line("M(a + 5, col) = Sw[a].dot(n) + Sv[a].dot(f);");
+  w.line("M(col, a + 5) = M(a + 5, col);");
   w.close();
+  w.line("M.block<3, 1>(0, col) = f;");
+  w.line("M.block<3, 1>(3, col) = n;");
+  w.line("M.block<1, 3>(col, 0) = f.transpose();");
+  w.line("M.block<1, 3>(col, 3) = n.transpose();");
+  w.close();
+  w.close();
+  (void)t;
 }
 
 // Recursive Newton-Euler with the gravity trick (the base accelerates up at g). With
 // kWithAcceleration false, dnu is taken as zero: h(q, nu).
-void emit_rnea(CodeWriter& w, const EmitContext& c) {
-  const auto& t = c.tree;
+void emit_rnea(CodeWriter& w) {
   w.line("template <bool kWithAcceleration>");
   w.open("void rnea(const DofVector& dnu, const Data& d, DofVector& tau)");
-  emit_motion_axes(w, c);
+  emit_motion_axes(w);
   w.line("std::array<Vector3, kNumBodies> Vw, Vv, Aw, Av, Fn, Ff;  // spatial [angular; linear]");
   w.line("// base: spatial velocity about the (fixed) point at the base origin, and acceleration");
   w.line("Vw[0] = d.body_angular_velocity_rad_s[0];");
@@ -131,24 +126,19 @@ void emit_rnea(CodeWriter& w, const EmitContext& c) {
   w.line("Aw[0] += dnu.segment<3>(3);");
   w.line("Av[0] += dnu.head<3>();");
   w.close();
-  for (std::size_t i = 1; i < t.topological.size(); ++i) {
-    const int k = t.topological[i];
-    const int p = t.bodies[k].parent;
-    const int dof = EmitContext::dof_of(k);
-    w.open("");
-    w.line("// ", t.bodies[k].joint);
-    w.line("const double qd = d.nu(", dof, ");");
-    w.line("Vw[", k, "] = Vw[", p, "] + Sw[", k, "] * qd;");
-    w.line("Vv[", k, "] = Vv[", p, "] + Sv[", k, "] * qd;");
-    w.line("Aw[", k, "] = Aw[", p, "] + Vw[", p, "].cross(Sw[", k, "]) * qd;");
-    w.line("Av[", k, "] = Av[", p, "] + (Vw[", p, "].cross(Sv[", k, "]) + Vv[", p, "].cross(Sw[", k,
-           "])) * qd;");
-    w.open("if constexpr (kWithAcceleration)");
-    w.line("Aw[", k, "] += Sw[", k, "] * dnu(", dof, ");");
-    w.line("Av[", k, "] += Sv[", k, "] * dnu(", dof, ");");
-    w.close();
-    w.close();
-  }
+  w.open("for (int i = 1; i < kNumBodies; ++i)");
+  w.line("const int k = kTopologicalOrder[i];");
+  w.line("const int p = kBodies[k].parent;");
+  w.line("const double qd = d.nu(k + 5);");
+  w.line("Vw[k] = Vw[p] + Sw[k] * qd;");
+  w.line("Vv[k] = Vv[p] + Sv[k] * qd;");
+  w.line("Aw[k] = Aw[p] + Vw[p].cross(Sw[k]) * qd;");
+  w.line("Av[k] = Av[p] + (Vw[p].cross(Sv[k]) + Vv[p].cross(Sw[k])) * qd;");
+  w.open("if constexpr (kWithAcceleration)");
+  w.line("Aw[k] += Sw[k] * dnu(k + 5);");
+  w.line("Av[k] += Sv[k] * dnu(k + 5);");
+  w.close();
+  w.close();
   w.open("for (int k = 0; k < kNumBodies; ++k)");
   w.line("const SpatialInertia& s = d.body_inertia[k];");
   w.line("// momentum I V, then force I A + V x* (I V)");
@@ -158,25 +148,22 @@ void emit_rnea(CodeWriter& w, const EmitContext& c) {
   w.line("        Vv[k].cross(pf);");
   w.line("Ff[k] = s.mass_kg * Av[k] - s.first_moment_kgm.cross(Aw[k]) + Vw[k].cross(pf);");
   w.close();
-  for (auto it = t.topological.rbegin(); it != t.topological.rend(); ++it) {
-    const int k = *it;
-    if (k == 0) continue;
-    const int p = t.bodies[k].parent;
-    w.line("tau(", EmitContext::dof_of(k), ") = Sw[", k, "].dot(Fn[", k, "]) + Sv[", k, "].dot(Ff[", k,
-           "]);");
-    w.line("Fn[", p, "] += Fn[", k, "];");
-    w.line("Ff[", p, "] += Ff[", k, "];");
-  }
+  w.open("for (int i = kNumBodies - 1; i > 0; --i)");
+  w.line("const int k = kTopologicalOrder[i];");
+  w.line("const int p = kBodies[k].parent;");
+  w.line("tau(k + 5) = Sw[k].dot(Fn[k]) + Sv[k].dot(Ff[k]);");
+  w.line("Fn[p] += Fn[k];");
+  w.line("Ff[p] += Ff[k];");
+  w.close();
   w.line("tau.head<3>() = Ff[0];");
   w.line("tau.segment<3>(3) = Fn[0];");
   w.close();
 }
 
-void emit_gravity(CodeWriter& w, const EmitContext& c) {
-  const auto& t = c.tree;
+void emit_gravity(CodeWriter& w) {
   w.open("void gravity_forces(Data& d)");
   w.line("// g(q) = -(generalized force of gravity): subtree mass and first moment suffice");
-  emit_motion_axes(w, c);
+  emit_motion_axes(w);
   w.line("std::array<double, kNumBodies> m;");
   w.line("std::array<Vector3, kNumBodies> h;");
   w.open("for (int k = 0; k < kNumBodies; ++k)");
@@ -184,15 +171,13 @@ void emit_gravity(CodeWriter& w, const EmitContext& c) {
   w.line("h[k] = d.body_inertia[k].first_moment_kgm;");
   w.close();
   w.line("const Vector3 up(0.0, 0.0, kGravity_m_s2);");
-  for (auto it = t.topological.rbegin(); it != t.topological.rend(); ++it) {
-    const int k = *it;
-    if (k == 0) continue;
-    const int p = t.bodies[k].parent;
-    w.line("d.gravity_forces(", EmitContext::dof_of(k), ") = Sw[", k, "].dot(h[", k,
-           "].cross(up)) + Sv[", k, "].dot(m[", k, "] * up);");
-    w.line("m[", p, "] += m[", k, "];");
-    w.line("h[", p, "] += h[", k, "];");
-  }
+  w.open("for (int i = kNumBodies - 1; i > 0; --i)");
+  w.line("const int k = kTopologicalOrder[i];");
+  w.line("const int p = kBodies[k].parent;");
+  w.line("d.gravity_forces(k + 5) = Sw[k].dot(h[k].cross(up)) + Sv[k].dot(m[k] * up);");
+  w.line("m[p] += m[k];");
+  w.line("h[p] += h[k];");
+  w.close();
   w.line("d.gravity_forces.head<3>() = m[0] * up;");
   w.line("d.gravity_forces.segment<3>(3) = h[0].cross(up);");
   w.close();
@@ -214,7 +199,7 @@ std::string emit_dynamics_source(const EmitContext& c) {
   w.line("to.rotational_kgm2 += from.rotational_kgm2;");
   w.close();
   w.blank();
-  emit_rnea(w, c);
+  emit_rnea(w);
   w.blank();
   w.line("}  // namespace");
   w.blank();
@@ -230,7 +215,7 @@ std::string emit_dynamics_source(const EmitContext& c) {
   w.line("rnea<true>(dnu, d, tau);");
   w.close();
   w.blank();
-  emit_gravity(w, c);
+  emit_gravity(w);
   w.blank();
   w.close_namespace(c.ns());
   return w.text();

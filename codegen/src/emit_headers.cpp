@@ -138,6 +138,11 @@ std::string emit_model_header(const EmitContext& c) {
   }
   w.line("}};");
   w.blank();
+  w.line("// Body indices with every parent before its children.");
+  std::string order;
+  for (int k : t.topological) order += (order.empty() ? "" : ", ") + std::to_string(k);
+  w.line("inline constexpr std::array<int, kNumBodies> kTopologicalOrder = {", order, "};");
+  w.blank();
   w.open("struct FrameTable");
   w.line("const char* name;");
   w.line("int body;");

@@ -72,38 +72,26 @@ void emit_forward_kinematics(CodeWriter& w, const EmitContext& c) {
   w.close();
 }
 
-void emit_forward_velocities(CodeWriter& w, const EmitContext& c) {
-  const auto& t = c.tree;
+void emit_forward_velocities(CodeWriter& w) {
   w.open("void forward_velocities(const DofVector& nu, Data& d)");
   w.line("d.nu = nu;");
   w.line("d.body_origin_velocity_m_s[0] = nu.head<3>();");
   w.line("d.body_angular_velocity_rad_s[0] = nu.segment<3>(3);");
   w.line("d.body_angular_bias_rad_s2[0].setZero();");
   w.line("d.body_origin_bias_m_s2[0].setZero();");
-  for (std::size_t i = 1; i < t.topological.size(); ++i) {
-    const int k = t.topological[i];
-    const Body& b = t.bodies[k];
-    const std::string K = std::to_string(k), P = std::to_string(b.parent);
-    w.open("");
-    w.line("// body ", k, ": ", b.joint);
-    w.line("const Vector3& wp = d.body_angular_velocity_rad_s[", P, "];");
-    w.line("const Vector3 z = d.body_rotation[", K, "].col(2);");
-    w.line("const double qd = nu(", EmitContext::dof_of(k), ");");
-    if (b.parent_X_body.p.isZero(0.0)) {
-      w.line("d.body_origin_velocity_m_s[", K, "] = d.body_origin_velocity_m_s[", P, "];");
-      w.line("d.body_origin_bias_m_s2[", K, "] = d.body_origin_bias_m_s2[", P, "];");
-    } else {
-      w.line("const Vector3 r = d.body_position_m[", K, "] - d.body_position_m[", P, "];");
-      w.line("d.body_origin_velocity_m_s[", K, "] = d.body_origin_velocity_m_s[", P,
-             "] + wp.cross(r);");
-      w.line("d.body_origin_bias_m_s2[", K, "] = d.body_origin_bias_m_s2[", P,
-             "] + d.body_angular_bias_rad_s2[", P, "].cross(r) + wp.cross(wp.cross(r));");
-    }
-    w.line("d.body_angular_bias_rad_s2[", K, "] = d.body_angular_bias_rad_s2[", P,
-           "] + wp.cross(z) * qd;");
-    w.line("d.body_angular_velocity_rad_s[", K, "] = wp + z * qd;");
-    w.close();
-  }
+  w.open("for (int i = 1; i < kNumBodies; ++i)");
+  w.line("const int k = kTopologicalOrder[i];");
+  w.line("const int p = kBodies[k].parent;");
+  w.line("const Vector3& wp = d.body_angular_velocity_rad_s[p];");
+  w.line("const Vector3 z = d.body_rotation[k].col(2);");
+  w.line("const double qd = nu(k + 5);");
+  w.line("const Vector3 r = d.body_position_m[k] - d.body_position_m[p];");
+  w.line("d.body_origin_velocity_m_s[k] = d.body_origin_velocity_m_s[p] + wp.cross(r);");
+  w.line("d.body_origin_bias_m_s2[k] =");
+  w.line("    d.body_origin_bias_m_s2[p] + d.body_angular_bias_rad_s2[p].cross(r) + wp.cross(wp.cross(r));");
+  w.line("d.body_angular_bias_rad_s2[k] = d.body_angular_bias_rad_s2[p] + wp.cross(z) * qd;");
+  w.line("d.body_angular_velocity_rad_s[k] = wp + z * qd;");
+  w.close();
   w.close();
 }
 
@@ -199,7 +187,7 @@ std::string emit_kinematics_source(const EmitContext& c) {
   w.blank();
   emit_forward_kinematics(w, c);
   w.blank();
-  emit_forward_velocities(w, c);
+  emit_forward_velocities(w);
   w.blank();
   emit_frame_jacobians(w, c);
   w.blank();

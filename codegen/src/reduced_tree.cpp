@@ -63,6 +63,7 @@ class Reducer {
   Reducer(const Description& d, const urdf::ModelInterface& m) : d_(d), model_(m) {}
 
   ReducedTree run() {
+    check_single_parents();
     for (std::size_t j = 0; j < d_.joints.size(); ++j) {
       const auto joint = model_.getJoint(d_.joints[j]);
       if (!joint) fail_desc("joint '" + d_.joints[j] + "' is not in the URDF");
@@ -112,6 +113,19 @@ class Reducer {
   }
   [[noreturn]] void fail_desc(const std::string& what) const {
     throw std::runtime_error(d_.path + ": " + what);
+  }
+
+  // urdfdom accepts a link that is the child of two joints (a closed loop) and then builds a
+  // cyclic tree; refuse it before walking the tree.
+  void check_single_parents() const {
+    std::map<std::string, std::string> parent_joint;
+    for (const auto& [name, joint] : model_.joints_) {
+      const auto [it, fresh] = parent_joint.emplace(joint->child_link_name, name);
+      if (!fresh) {
+        fail_urdf("kinematic loop: link '" + joint->child_link_name +
+                  "' is the child of two joints ('" + it->second + "' and '" + name + "')");
+      }
+    }
   }
 
   // body_X_link: the link's URDF frame in the joint-aligned frame of the body it is merged into.

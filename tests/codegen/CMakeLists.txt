@@ -44,3 +44,10 @@ else()
   target_compile_definitions(test_model_icub_genova04 PRIVATE PACT_ICUB_URDF="${PACT_ICUB_URDF}")
   gtest_discover_tests(test_model_icub_genova04 TEST_PREFIX "test_model_icub_genova04." PROPERTIES LABELS codegen)
 endif()
+
+# pact_codegen on malformed input.
+add_executable(test_codegen_errors codegen_errors_test.cpp)
+target_compile_definitions(test_codegen_errors PRIVATE PACT_CODEGEN="$<TARGET_FILE:pact_codegen>")
+target_link_libraries(test_codegen_errors PRIVATE GTest::gtest_main pact_warnings)
+add_dependencies(test_codegen_errors pact_codegen)
+gtest_discover_tests(test_codegen_errors TEST_PREFIX "test_codegen_errors." PROPERTIES LABELS codegen)

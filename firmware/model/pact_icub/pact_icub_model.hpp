@@ -168,6 +168,9 @@ inline constexpr std::array<BodyTable, kNumBodies> kBodies = {{
     {"r_foot", 22, {0.0, 0.0, -1.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0}, {0.0, 0.0, 0.0}, 0.648, {-0.051, -0.003, -0.018}, {0.001323, 0.0, 0.0, 0.001107, 0.0, 0.0003131999999999998}},
 }};
 
+// Body indices with every parent before its children.
+inline constexpr std::array<int, kNumBodies> kTopologicalOrder = {0, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+
 struct FrameTable {
   const char* name;
   int body;

@@ -1,0 +1,7 @@
+# Google Benchmark programs (Release; `tools/pact bench`). Timing never decides a test.
+find_package(benchmark REQUIRED)
+add_executable(bench_model model_bench.cpp)
+target_compile_definitions(bench_model PRIVATE
+  PACT_BENCH_URDF="${PROJECT_SOURCE_DIR}/codegen/robots/pact_icub/pact_icub.urdf")
+target_link_libraries(bench_model PRIVATE pact_model_pact_icub pact_reference benchmark::benchmark
+  pact_warnings)

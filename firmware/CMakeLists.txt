@@ -15,4 +15,12 @@ function(pact_add_model target folder name)
   target_compile_options(${target} PRIVATE -O3)
 endfunction()
 
-pact_add_model(pact_model_pact_icub ${CMAKE_CURRENT_SOURCE_DIR}/model/pact_icub pact_icub)
+# Every folder under model/ is a generated model (tools/pact codegen writes them):
+# target pact_model_<name>.
+file(GLOB model_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/model/*)
+foreach(dir ${model_dirs})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(name ${dir} NAME)
+    pact_add_model(pact_model_${name} ${dir} ${name})
+  endif()
+endforeach()

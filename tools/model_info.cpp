@@ -15,19 +15,21 @@ int main() {
                elbow = 0.2473, torso_pitch = 0.4363;
   auto set = [&](m::Joint j, double v) { q.joint_positions_rad(static_cast<int>(j)) = v; };
   set(m::Joint::torso_pitch, torso_pitch);
-  for (auto [p, r, y, e] : {std::array<m::Joint, 4>{m::Joint::l_shoulder_pitch, m::Joint::l_shoulder_roll,
-                                                    m::Joint::l_shoulder_yaw, m::Joint::l_elbow},
-                            std::array<m::Joint, 4>{m::Joint::r_shoulder_pitch, m::Joint::r_shoulder_roll,
-                                                    m::Joint::r_shoulder_yaw, m::Joint::r_elbow}}) {
+  for (auto [p, r, y, e] :
+       {std::array<m::Joint, 4>{m::Joint::l_shoulder_pitch, m::Joint::l_shoulder_roll,
+                                m::Joint::l_shoulder_yaw, m::Joint::l_elbow},
+        std::array<m::Joint, 4>{m::Joint::r_shoulder_pitch, m::Joint::r_shoulder_roll,
+                                m::Joint::r_shoulder_yaw, m::Joint::r_elbow}}) {
     set(p, shoulder_pitch);
     set(r, shoulder_roll);
     set(y, shoulder_yaw);
     set(e, elbow);
   }
-  for (auto [hp, hr, k, ap] : {std::array<m::Joint, 4>{m::Joint::l_hip_pitch, m::Joint::l_hip_roll,
-                                                       m::Joint::l_knee, m::Joint::l_ankle_pitch},
-                               std::array<m::Joint, 4>{m::Joint::r_hip_pitch, m::Joint::r_hip_roll,
-                                                       m::Joint::r_knee, m::Joint::r_ankle_pitch}}) {
+  for (auto [hp, hr, k, ap] :
+       {std::array<m::Joint, 4>{m::Joint::l_hip_pitch, m::Joint::l_hip_roll, m::Joint::l_knee,
+                                m::Joint::l_ankle_pitch},
+        std::array<m::Joint, 4>{m::Joint::r_hip_pitch, m::Joint::r_hip_roll, m::Joint::r_knee,
+                                m::Joint::r_ankle_pitch}}) {
     set(hp, hip_pitch);
     set(hr, hip_roll);
     set(k, knee);

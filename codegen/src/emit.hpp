@@ -18,7 +18,7 @@ struct GeneratedFile {
 struct EmitContext {
   const ReducedTree& tree;
   const Description& description;
-  std::string urdf_file;         // base names, for the banner
+  std::string urdf_file;  // base names, for the banner
   std::string description_file;
   std::string input_hash;
   std::string ns() const { return "pact::model::" + description.name; }

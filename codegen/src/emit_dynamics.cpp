@@ -26,8 +26,9 @@ void emit_spatial_inertias(CodeWriter& w, const EmitContext& c) {
     w.line("Vector3 c;  // CoM relative to the base origin, world axes");
     for (int r = 0; r < 3; ++r) {
       std::vector<std::pair<double, std::string>> terms;
-      if (k > 0) terms.emplace_back(1.0, "(d.body_position_m[" + std::to_string(k) + "](" +
-                                             std::to_string(r) + ") - pB(" + std::to_string(r) + "))");
+      if (k > 0)
+        terms.emplace_back(1.0, "(d.body_position_m[" + std::to_string(k) + "](" +
+                                    std::to_string(r) + ") - pB(" + std::to_string(r) + "))");
       for (int i = 0; i < 3; ++i) terms.emplace_back(b.com_m(i), at("R", r, i));
       w.line("c(", r, ") = ", linear_combination(terms), ";");
     }
@@ -48,11 +49,12 @@ void emit_spatial_inertias(CodeWriter& w, const EmitContext& c) {
           rot += (i ? " + " : "") + std::string("t") + std::to_string(r) + std::to_string(i) +
                  " * " + at("R", k2, i);
         }
-        const std::string parallel =
-            std::string("s.mass_kg * (") + (r == k2 ? "cc - " : "-") + "c(" + std::to_string(r) +
-            ") * c(" + std::to_string(k2) + "))";
+        const std::string parallel = std::string("s.mass_kg * (") + (r == k2 ? "cc - " : "-") +
+                                     "c(" + std::to_string(r) + ") * c(" + std::to_string(k2) +
+                                     "))";
         w.line("s.rotational_kgm2(", r, ", ", k2, ") = ", rot, " + ", parallel, ";");
-        if (r != k2) w.line("s.rotational_kgm2(", k2, ", ", r, ") = s.rotational_kgm2(", r, ", ", k2, ");");
+        if (r != k2)
+          w.line("s.rotational_kgm2(", k2, ", ", r, ") = s.rotational_kgm2(", r, ", ", k2, ");");
       }
     }
     w.close();
@@ -186,8 +188,9 @@ void emit_gravity(CodeWriter& w) {
 }  // namespace
 
 std::string emit_dynamics_source(const EmitContext& c) {
-  CodeWriter w(c.banner_for("Spatial inertias, mass matrix (CRBA), inverse dynamics (RNEA), "
-                            "bias and gravity forces."));
+  CodeWriter w(
+      c.banner_for("Spatial inertias, mass matrix (CRBA), inverse dynamics (RNEA), "
+                   "bias and gravity forces."));
   w.line("#include \"", c.file("algorithms.hpp"), "\"");
   w.blank();
   w.open_namespace(c.ns());

@@ -133,8 +133,8 @@ std::string emit_model_header(const EmitContext& c) {
   w.line("inline constexpr std::array<BodyTable, kNumBodies> kBodies = {{");
   for (const Body& b : t.bodies) {
     w.line("    {\"", b.link, "\", ", b.parent, ", ", matrix_literal(b.parent_X_body.R), ", ",
-           vector_literal(b.parent_X_body.p), ", ", literal(b.mass_kg), ", ", vector_literal(b.com_m),
-           ", ", inertia_literal(b.inertia_kgm2), "},");
+           vector_literal(b.parent_X_body.p), ", ", literal(b.mass_kg), ", ",
+           vector_literal(b.com_m), ", ", inertia_literal(b.inertia_kgm2), "},");
   }
   w.line("}};");
   w.blank();
@@ -170,8 +170,9 @@ std::string emit_model_header(const EmitContext& c) {
     const char* shape = col.shape == Shape::kBox        ? "Shape::kBox"
                         : col.shape == Shape::kCylinder ? "Shape::kCylinder"
                                                         : "Shape::kSphere";
-    w.line("    {\"", col.link, "\", ", col.body, ", ", shape, ", ", vector_literal(col.size_m), ", ",
-           matrix_literal(col.body_X_shape.R), ", ", vector_literal(col.body_X_shape.p), "},");
+    w.line("    {\"", col.link, "\", ", col.body, ", ", shape, ", ", vector_literal(col.size_m),
+           ", ", matrix_literal(col.body_X_shape.R), ", ", vector_literal(col.body_X_shape.p),
+           "},");
   }
   w.line("}};");
   w.blank();
@@ -231,7 +232,9 @@ std::string emit_data_header(const EmitContext& c) {
   w.line("std::array<Vector3, kNumBodies> body_angular_velocity_rad_s;");
   w.line("std::array<Vector3, kNumBodies> body_origin_velocity_m_s;");
   w.line("std::array<Vector3, kNumBodies> body_angular_bias_rad_s2;  // d(omega)/dt at dnu = 0");
-  w.line("std::array<Vector3, kNumBodies> body_origin_bias_m_s2;     // origin acceleration at dnu = 0");
+  w.line(
+      "std::array<Vector3, kNumBodies> body_origin_bias_m_s2;     // origin acceleration at dnu = "
+      "0");
   w.line("// frame_jacobians, frame_biases");
   w.line("std::array<FrameJacobian, kNumFrames> frame_jacobian;");
   w.line("std::array<Vector6, kNumFrames> frame_bias;  // dJ * nu");
@@ -301,15 +304,16 @@ std::string emit_algorithms_header(const EmitContext& c) {
   w.line("using Data = " + c.ns() + "::Data;");
   w.line("using Configuration = " + c.ns() + "::Configuration;");
   w.line("using FrameId = " + c.ns() + "::FrameId;");
-  const char* forwards[] = {"frame_jacobians", "frame_biases",   "spatial_inertias",
-                            "mass_matrix",     "factorize_mass_matrix", "bias_forces",
-                            "gravity_forces",  "center_of_mass", "com_jacobian",
-                            "centroidal_matrix", "centroidal_bias", "centroidal_momentum"};
+  const char* forwards[] = {"frame_jacobians",   "frame_biases",          "spatial_inertias",
+                            "mass_matrix",       "factorize_mass_matrix", "bias_forces",
+                            "gravity_forces",    "center_of_mass",        "com_jacobian",
+                            "centroidal_matrix", "centroidal_bias",       "centroidal_momentum"};
   w.line("static void forward_kinematics(const Configuration& q, Data& d) { ", c.ns(),
          "::forward_kinematics(q, d); }");
   w.line("static void forward_velocities(const DofVector& nu, Data& d) { ", c.ns(),
          "::forward_velocities(nu, d); }");
-  for (const char* f : forwards) w.line("static void ", f, "(Data& d) { ", c.ns(), "::", f, "(d); }");
+  for (const char* f : forwards)
+    w.line("static void ", f, "(Data& d) { ", c.ns(), "::", f, "(d); }");
   w.line("static void solve_mass_matrix(const Data& d, double* x) { ", c.ns(),
          "::solve_mass_matrix(d, x); }");
   w.line("static void inverse_dynamics(const DofVector& dnu, Data& d, DofVector& tau) { ", c.ns(),

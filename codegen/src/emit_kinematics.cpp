@@ -63,7 +63,8 @@ void emit_forward_kinematics(CodeWriter& w, const EmitContext& c) {
     w.line("const Matrix3& Rb = d.body_rotation[", fr.body, "];");
     emit_rotation_times_constant(w, "Rb", fr.body_X_frame.R, "a");
     for (int r = 0; r < 3; ++r) {
-      for (int k = 0; k < 3; ++k) w.line("d.frame_rotation[", f, "](", r, ", ", k, ") = a", r, k, ";");
+      for (int k = 0; k < 3; ++k)
+        w.line("d.frame_rotation[", f, "](", r, ", ", k, ") = a", r, k, ";");
     }
     emit_point(w, "d.frame_position_m[" + std::to_string(f) + "]",
                "d.body_position_m[" + std::to_string(fr.body) + "]", "Rb", fr.body_X_frame.p);
@@ -88,7 +89,9 @@ void emit_forward_velocities(CodeWriter& w) {
   w.line("const Vector3 r = d.body_position_m[k] - d.body_position_m[p];");
   w.line("d.body_origin_velocity_m_s[k] = d.body_origin_velocity_m_s[p] + wp.cross(r);");
   w.line("d.body_origin_bias_m_s2[k] =");
-  w.line("    d.body_origin_bias_m_s2[p] + d.body_angular_bias_rad_s2[p].cross(r) + wp.cross(wp.cross(r));");
+  w.line(
+      "    d.body_origin_bias_m_s2[p] + d.body_angular_bias_rad_s2[p].cross(r) + "
+      "wp.cross(wp.cross(r));");
   w.line("d.body_angular_bias_rad_s2[k] = d.body_angular_bias_rad_s2[p] + wp.cross(z) * qd;");
   w.line("d.body_angular_velocity_rad_s[k] = wp + z * qd;");
   w.close();
@@ -194,11 +197,11 @@ std::string emit_kinematics_source(const EmitContext& c) {
   emit_frame_biases(w, c);
   w.blank();
   w.open("void update_all(const Configuration& q, const DofVector& nu, Data& d)");
-  for (const char* f : {"forward_kinematics(q, d)", "forward_velocities(nu, d)",
-                        "frame_jacobians(d)", "frame_biases(d)", "spatial_inertias(d)",
-                        "mass_matrix(d)", "factorize_mass_matrix(d)", "bias_forces(d)",
-                        "gravity_forces(d)", "center_of_mass(d)", "com_jacobian(d)",
-                        "centroidal_matrix(d)", "centroidal_bias(d)", "centroidal_momentum(d)"}) {
+  for (const char* f :
+       {"forward_kinematics(q, d)", "forward_velocities(nu, d)", "frame_jacobians(d)",
+        "frame_biases(d)", "spatial_inertias(d)", "mass_matrix(d)", "factorize_mass_matrix(d)",
+        "bias_forces(d)", "gravity_forces(d)", "center_of_mass(d)", "com_jacobian(d)",
+        "centroidal_matrix(d)", "centroidal_bias(d)", "centroidal_momentum(d)"}) {
     w.line(f, ";");
   }
   w.close();

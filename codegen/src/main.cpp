@@ -79,9 +79,9 @@ int main(int argc, char** argv) {
     if (!urdf_override.empty()) d.urdf_path = urdf_override;
     if (d.urdf_path.empty()) throw std::runtime_error(description_path + ": no 'urdf FILE' line");
     if (!std::filesystem::is_regular_file(d.urdf_path)) {
-      throw std::runtime_error(d.urdf_path + ": no such URDF file" +
-                               (urdf_override.empty() ? " (named by " + description_path + ")"
-                                                      : std::string()));
+      throw std::runtime_error(
+          d.urdf_path + ": no such URDF file" +
+          (urdf_override.empty() ? " (named by " + description_path + ")" : std::string()));
     }
     const pact::codegen::ReducedTree tree = pact::codegen::reduce(d);
     const pact::codegen::EmitContext context{

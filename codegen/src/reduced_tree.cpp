@@ -1,13 +1,13 @@
 #include "reduced_tree.hpp"
 
-#include <cmath>
 #include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
-#include <urdf_parser/urdf_parser.h>
 
 namespace pact::codegen {
 namespace {
@@ -46,7 +46,9 @@ RigidTransform from_pose(const urdf::Pose& pose) {
   return t;
 }
 
-Eigen::Vector3d vec(const urdf::Vector3& v) { return Eigen::Vector3d(v.x, v.y, v.z); }
+Eigen::Vector3d vec(const urdf::Vector3& v) {
+  return Eigen::Vector3d(v.x, v.y, v.z);
+}
 
 // A rotation whose z axis is the given unit axis: the joint-aligned frame.
 Eigen::Matrix3d align_z_with(const Eigen::Vector3d& a) {
@@ -141,7 +143,8 @@ class Reducer {
     }
     for (const auto& joint : link.child_joints) {
       const auto child = model_.getLink(joint->child_link_name);
-      const RigidTransform body_X_joint = body_X_link * from_pose(joint->parent_to_joint_origin_transform);
+      const RigidTransform body_X_joint =
+          body_X_link * from_pose(joint->parent_to_joint_origin_transform);
       const auto act = actuated_.find(joint->name);
       if (act != actuated_.end()) {
         const int k = act->second + 1;
@@ -287,8 +290,8 @@ class Reducer {
       body.mass_kg = s.m;
       body.com_m = s.first_moment / s.m;
       const Eigen::Vector3d c = body.com_m;
-      body.inertia_kgm2 =
-          s.inertia_about_origin - s.m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+      body.inertia_kgm2 = s.inertia_about_origin -
+                          s.m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
       body.inertia_kgm2 = 0.5 * (body.inertia_kgm2 + body.inertia_kgm2.transpose()).eval();
       tree_.total_mass_kg += s.m;
     }

@@ -27,9 +27,9 @@ struct Body {
   RigidTransform parent_X_body;  // at q = 0, in the parent's joint-aligned frame
   double lower_rad = 0, upper_rad = 0, effort_Nm = 0, velocity_rad_s = 0;
   double mass_kg = 0;
-  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();            // in the body frame
-  Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Zero();     // about the CoM, body frame
-  std::vector<std::string> links;  // all URDF links merged into this body
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();         // in the body frame
+  Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Zero();  // about the CoM, body frame
+  std::vector<std::string> links;                          // all URDF links merged into this body
 };
 
 struct Frame {
@@ -45,15 +45,15 @@ struct Collision {
   int body = 0;
   Shape shape = Shape::kBox;
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // box: x y z; cylinder: radius length 0;
-                                                      // sphere: radius 0 0
+                                                     // sphere: radius 0 0
   RigidTransform body_X_shape;
 };
 
 struct ReducedTree {
-  std::string urdf_name;        // the <robot name=...>
-  std::vector<Body> bodies;     // body 0 = base, body j + 1 = actuated joint j
-  std::vector<int> topological; // body indices, parents before children
-  std::vector<Frame> frames;    // in the description's order
+  std::string urdf_name;         // the <robot name=...>
+  std::vector<Body> bodies;      // body 0 = base, body j + 1 = actuated joint j
+  std::vector<int> topological;  // body indices, parents before children
+  std::vector<Frame> frames;     // in the description's order
   std::vector<Collision> collisions;
   double total_mass_kg = 0;
 };

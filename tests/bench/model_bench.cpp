@@ -24,7 +24,8 @@ struct Fixture {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     q.base_position_m = Eigen::Vector3d(u(rng), u(rng), u(rng));
-    q.base_rotation = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    q.base_rotation =
+        Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
     for (int j = 0; j < m::kNumJoints; ++j) q.joint_positions_rad(j) = u(rng);
     for (int i = 0; i < m::kNumDofs; ++i) nu(i) = u(rng);
     rq.base_position_m = q.base_position_m;
@@ -86,23 +87,26 @@ void reference_bundle(Fixture& f) {
   benchmark::DoNotOptimize(M.ldlt());
 }
 
-#define PACT_BENCH(name, body)                                    \
-  void name(benchmark::State& state) {                            \
-    Fixture& f = fixture();                                       \
-    run(state, [&] { body; });                                    \
-  }                                                               \
+#define PACT_BENCH(name, body)         \
+  void name(benchmark::State& state) { \
+    Fixture& f = fixture();            \
+    run(state, [&] { body; });         \
+  }                                    \
   BENCHMARK(name)->Repetitions(7)->ReportAggregatesOnly(true)->MinTime(0.05)
 
 // name pairs: generated/<fn> and reference/<fn>
 PACT_BENCH(generated_forward_kinematics, m::forward_kinematics(f.q, f.d));
 PACT_BENCH(reference_forward_kinematics,
-           for (const char* n : m::kFrameNames) benchmark::DoNotOptimize(f.reference.frame_pose(f.rq, n)));
+           for (const char* n
+                : m::kFrameNames) benchmark::DoNotOptimize(f.reference.frame_pose(f.rq, n)));
 PACT_BENCH(generated_frame_jacobians, m::frame_jacobians(f.d));
 PACT_BENCH(reference_frame_jacobians,
-           for (const char* n : m::kFrameNames) benchmark::DoNotOptimize(f.reference.frame_jacobian(f.rq, n)));
+           for (const char* n
+                : m::kFrameNames) benchmark::DoNotOptimize(f.reference.frame_jacobian(f.rq, n)));
 PACT_BENCH(generated_frame_biases, m::forward_velocities(f.nu, f.d); m::frame_biases(f.d));
 PACT_BENCH(reference_frame_biases,
-           for (const char* n : m::kFrameNames) benchmark::DoNotOptimize(f.reference.frame_bias(f.rq, f.rnu, n)));
+           for (const char* n
+                : m::kFrameNames) benchmark::DoNotOptimize(f.reference.frame_bias(f.rq, f.rnu, n)));
 PACT_BENCH(generated_mass_matrix, m::spatial_inertias(f.d); m::mass_matrix(f.d));
 PACT_BENCH(reference_mass_matrix, benchmark::DoNotOptimize(f.reference.mass_matrix(f.rq)));
 PACT_BENCH(generated_bias_forces, m::bias_forces(f.d));
@@ -133,6 +137,7 @@ PACT_BENCH(reference_bundle, reference_bundle(f));
 // Collects the medians so the ratios can be printed after the usual table.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
+  RatioReporter() : ConsoleReporter(OO_Tabular) {}
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
@@ -148,7 +153,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  RatioReporter reporter;  // plain text: the table is also written to a file
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::printf("\n%-26s %14s %14s %9s\n", "function (median)", "generated ns", "reference ns",
               "speed-up");

@@ -30,7 +30,9 @@ std::string joint(const std::string& name, const std::string& parent, const std:
          "<limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"5\"/></joint>";
 }
 
-std::string robot(const std::string& body) { return "<robot name=\"tiny\">" + body + "</robot>"; }
+std::string robot(const std::string& body) {
+  return "<robot name=\"tiny\">" + body + "</robot>";
+}
 
 const std::string kGoodRobot = robot(link("base") + link("arm") + joint("shoulder", "base", "arm"));
 const std::string kGoodDescription =
@@ -45,8 +47,8 @@ class CodegenErrors : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("pact_codegen_errors_" + std::string(
-                ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("pact_codegen_errors_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -88,8 +90,8 @@ TEST_F(CodegenErrors, TheValidRobotGenerates) {
 TEST_F(CodegenErrors, MissingUrdf) {
   write("tiny.model", "model tiny\nurdf absent.urdf\nbase base\njoint shoulder\n");
   const std::string cmd = std::string(PACT_CODEGEN) + " --description " +
-                          (dir_ / "tiny.model").string() + " --output " +
-                          (dir_ / "out").string() + " 2>&1";
+                          (dir_ / "tiny.model").string() + " --output " + (dir_ / "out").string() +
+                          " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 256> buf{};
@@ -117,21 +119,21 @@ TEST_F(CodegenErrors, UnknownKeyInDescription) {
 }
 
 TEST_F(CodegenErrors, KinematicLoop) {
-  const std::string urdf = robot(link("base") + link("arm") + link("hand") +
-                                 joint("shoulder", "base", "arm") + joint("wrist", "arm", "hand") +
-                                 joint("closing", "hand", "arm"));
+  const std::string urdf =
+      robot(link("base") + link("arm") + link("hand") + joint("shoulder", "base", "arm") +
+            joint("wrist", "arm", "hand") + joint("closing", "hand", "arm"));
   expect_error(run(urdf, kGoodDescription), "tiny.urdf", "arm");
 }
 
 TEST_F(CodegenErrors, TwoRoots) {
-  const std::string urdf = robot(link("base") + link("arm") + link("stray") +
-                                 joint("shoulder", "base", "arm"));
+  const std::string urdf =
+      robot(link("base") + link("arm") + link("stray") + joint("shoulder", "base", "arm"));
   expect_error(run(urdf, kGoodDescription), "tiny.urdf", "stray");
 }
 
 TEST_F(CodegenErrors, MovingLinkWithZeroMass) {
-  const std::string urdf = robot(link("base") + "<link name=\"arm\"/>" +
-                                 joint("shoulder", "base", "arm"));
+  const std::string urdf =
+      robot(link("base") + "<link name=\"arm\"/>" + joint("shoulder", "base", "arm"));
   expect_error(run(urdf, "model tiny\nurdf tiny.urdf\nbase base\njoint shoulder\n"), "tiny.urdf",
                "joint 'shoulder'");
 }

@@ -45,8 +45,8 @@ class GeneratedModel : public ::testing::Test {
     std::vector<std::string> joints(model::kJointNames.begin(), model::kJointNames.end());
     std::map<std::string, double> locked;
     for (const auto& l : model::kLockedJoints) locked[l.name] = l.position;
-    reference_ = new pact::reference::ReferenceModel(PACT_TEST_URDF, model::kBaseLink, joints,
-                                                     locked);
+    reference_ =
+        new pact::reference::ReferenceModel(PACT_TEST_URDF, model::kBaseLink, joints, locked);
   }
   static void TearDownTestSuite() {
     delete reference_;
@@ -56,10 +56,10 @@ class GeneratedModel : public ::testing::Test {
   model::Configuration random_configuration() {
     model::Configuration q;
     q.base_position_m = Eigen::Vector3d(uniform_(rng_), uniform_(rng_), uniform_(rng_));
-    q.base_rotation = Eigen::Quaterniond(uniform_(rng_), uniform_(rng_), uniform_(rng_),
-                                         uniform_(rng_))
-                          .normalized()
-                          .toRotationMatrix();
+    q.base_rotation =
+        Eigen::Quaterniond(uniform_(rng_), uniform_(rng_), uniform_(rng_), uniform_(rng_))
+            .normalized()
+            .toRotationMatrix();
     for (int j = 0; j < kNumJoints; ++j) q.joint_positions_rad(j) = 1.5 * uniform_(rng_);
     return q;
   }
@@ -212,7 +212,8 @@ BodySpatial body_spatial(const model::Data& d, int k) {
   }
   const auto& t = model::kBodies[k];
   const Eigen::Matrix3d R = d.body_rotation[k];
-  const Eigen::Vector3d c = d.body_position_m[k] + R * Eigen::Vector3d(t.com_m[0], t.com_m[1], t.com_m[2]);
+  const Eigen::Vector3d c =
+      d.body_position_m[k] + R * Eigen::Vector3d(t.com_m[0], t.com_m[1], t.com_m[2]);
   Eigen::Matrix3d Ic;
   Ic << t.inertia_kgm2[0], t.inertia_kgm2[1], t.inertia_kgm2[2], t.inertia_kgm2[1],
       t.inertia_kgm2[3], t.inertia_kgm2[4], t.inertia_kgm2[2], t.inertia_kgm2[4], t.inertia_kgm2[5];

@@ -9,7 +9,7 @@ namespace {
 std::atomic<std::size_t> g_allocations{0};
 std::atomic<int> g_counting{0};
 
-void note_allocation() {
+[[maybe_unused]] void note_allocation() {
   if (g_counting.load(std::memory_order_relaxed) > 0) {
     g_allocations.fetch_add(1, std::memory_order_relaxed);
   }
@@ -19,11 +19,15 @@ void note_allocation() {
 
 #if defined(__SANITIZE_ADDRESS__)
 namespace pact::test {
-bool allocation_counting_available() { return false; }
+bool allocation_counting_available() {
+  return false;
+}
 }  // namespace pact::test
 #else
 namespace pact::test {
-bool allocation_counting_available() { return true; }
+bool allocation_counting_available() {
+  return true;
+}
 }  // namespace pact::test
 
 // glibc's own entry points, so the hooks below can forward without recursion.
@@ -45,7 +49,9 @@ extern "C" void* realloc(void* p, std::size_t n) {
   note_allocation();
   return __libc_realloc(p, n);
 }
-extern "C" void free(void* p) { __libc_free(p); }
+extern "C" void free(void* p) {
+  __libc_free(p);
+}
 
 namespace {
 void* checked(void* p) {
@@ -54,27 +60,55 @@ void* checked(void* p) {
 }
 }  // namespace
 
-void* operator new(std::size_t n) { return checked(malloc(n == 0 ? 1 : n)); }
-void* operator new[](std::size_t n) { return checked(malloc(n == 0 ? 1 : n)); }
+void* operator new(std::size_t n) {
+  return checked(malloc(n == 0 ? 1 : n));
+}
+void* operator new[](std::size_t n) {
+  return checked(malloc(n == 0 ? 1 : n));
+}
 void* operator new(std::size_t n, std::align_val_t a) {
   note_allocation();
   return checked(__libc_memalign(static_cast<std::size_t>(a), n == 0 ? 1 : n));
 }
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { free(p); }
-void operator delete[](void* p) noexcept { free(p); }
-void operator delete(void* p, std::size_t) noexcept { free(p); }
-void operator delete[](void* p, std::size_t) noexcept { free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { free(p); }
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return operator new(n, a);
+}
+void operator delete(void* p) noexcept {
+  free(p);
+}
+void operator delete[](void* p) noexcept {
+  free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  free(p);
+}
 #endif
 
 namespace pact::test {
 
-AllocationCounter::AllocationCounter() : start_(g_allocations.load()) { ++g_counting; }
-AllocationCounter::~AllocationCounter() { --g_counting; }
-std::size_t AllocationCounter::count() const { return g_allocations.load() - start_; }
+AllocationCounter::AllocationCounter() : start_(g_allocations.load()) {
+  ++g_counting;
+}
+AllocationCounter::~AllocationCounter() {
+  --g_counting;
+}
+std::size_t AllocationCounter::count() const {
+  return g_allocations.load() - start_;
+}
 
 }  // namespace pact::test

@@ -24,3 +24,13 @@ foreach(dir ${model_dirs})
     pact_add_model(pact_model_${name} ${dir} ${name})
   endif()
 endforeach()
+
+# The firmware proper: estimation, coupled dynamics, controller, state machine. Mostly
+# templates on the model types; the experiment's pair is instantiated here.
+add_library(pact_firmware STATIC
+  statemachine/sit_to_stand.cpp
+  control/sit_to_stand_controller.cpp)
+target_include_directories(pact_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pact_firmware
+  PUBLIC pact_hal pact_model_pact_icub Eigen3::Eigen
+  PRIVATE pact_firmware_flags)

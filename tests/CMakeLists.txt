@@ -7,6 +7,7 @@ add_library(pact_test_allocation_counter STATIC support/allocation_counter.cpp)
 target_include_directories(pact_test_allocation_counter PUBLIC support)
 target_link_libraries(pact_test_allocation_counter PRIVATE pact_warnings)
 
+add_subdirectory(controller)
 if(PACT_WITH_HOST_TOOLS)
   add_subdirectory(codegen)
 endif()

@@ -304,6 +304,11 @@ std::string emit_algorithms_header(const EmitContext& c) {
   w.line("using Data = " + c.ns() + "::Data;");
   w.line("using Configuration = " + c.ns() + "::Configuration;");
   w.line("using FrameId = " + c.ns() + "::FrameId;");
+  w.line("using Joint = " + c.ns() + "::Joint;");
+  w.line("static constexpr double kTotalMass_kg = " + c.ns() + "::kTotalMass_kg;");
+  w.line("static constexpr const auto& kJointLimits = " + c.ns() + "::kJointLimits;");
+  w.line("static constexpr const auto& kJointNames = " + c.ns() + "::kJointNames;");
+  w.line("static constexpr const auto& kFrameNames = " + c.ns() + "::kFrameNames;");
   const char* forwards[] = {"frame_jacobians",   "frame_biases",          "spatial_inertias",
                             "mass_matrix",       "factorize_mass_matrix", "bias_forces",
                             "gravity_forces",    "center_of_mass",        "com_jacobian",

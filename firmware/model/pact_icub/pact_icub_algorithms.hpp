@@ -42,6 +42,11 @@ struct Model {
   using Data = pact::model::pact_icub::Data;
   using Configuration = pact::model::pact_icub::Configuration;
   using FrameId = pact::model::pact_icub::FrameId;
+  using Joint = pact::model::pact_icub::Joint;
+  static constexpr double kTotalMass_kg = pact::model::pact_icub::kTotalMass_kg;
+  static constexpr const auto& kJointLimits = pact::model::pact_icub::kJointLimits;
+  static constexpr const auto& kJointNames = pact::model::pact_icub::kJointNames;
+  static constexpr const auto& kFrameNames = pact::model::pact_icub::kFrameNames;
   static void forward_kinematics(const Configuration& q, Data& d) { pact::model::pact_icub::forward_kinematics(q, d); }
   static void forward_velocities(const DofVector& nu, Data& d) { pact::model::pact_icub::forward_velocities(nu, d); }
   static void frame_jacobians(Data& d) { pact::model::pact_icub::frame_jacobians(d); }

@@ -1,0 +1,66 @@
+// Every parameter of the sit-to-stand controller in one plain struct, with the design note's
+// values as defaults (section 5).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+
+#include "control/momentum_task.hpp"
+#include "control/partner_aware_law.hpp"
+#include "statemachine/sit_to_stand.hpp"
+
+namespace pact::firmware {
+
+inline LawGains<6> default_momentum_gains() noexcept {
+  LawGains<6> g;
+  g.K_d.setIdentity();
+  // CoM stiffness 50 on the linear part (its integral is m (x_com - x_com_d)), angular momentum
+  // gains 2 and 2 sqrt(2); the linear damping is critical for the stiffness, 2 sqrt(50).
+  g.K_p.diagonal() << 50.0, 50.0, 50.0, 2.0, 2.0, 2.0;
+  g.K_D.diagonal() << 2.0 * std::sqrt(50.0), 2.0 * std::sqrt(50.0), 2.0 * std::sqrt(50.0),
+      2.0 * std::sqrt(2.0), 2.0 * std::sqrt(2.0), 2.0 * std::sqrt(2.0);
+  g.pinv_damping = 0.07;
+  return g;
+}
+
+struct PosturalGains {
+  std::array<double, 3> torso_Nm_rad{10.0, 40.0, 40.0};     // pitch, roll, yaw
+  std::array<double, 4> arm_Nm_rad{30.0, 10.0, 10.0, 8.0};  // shoulder pitch, roll, yaw, elbow
+  std::array<double, 6> leg_Nm_rad{30.0, 50.0, 30.0,
+                                   60.0, 50.0, 50.0};  // hip p r y, knee, ankle p r
+  // Damping 2 sqrt(k I) for a nominal reflected inertia I per joint.
+  double nominal_inertia_kgm2 = 0.05;
+};
+
+struct SensorLimits {                // beyond these a finite value is still impossible: a fault
+  double position_margin_rad = 0.2;  // outside the model's position limits
+  double joint_velocity_rad_s = 30.0;
+  double joint_torque_Nm = 500.0;
+  double force_N = 5000.0;
+  double moment_Nm = 500.0;
+};
+
+struct ControllerConfig {
+  double period_s = 0.001;
+  ControlMode mode = ControlMode::kPartnerAware;
+  LawGains<6> law = default_momentum_gains();
+  MomentumTaskConfig momentum{};
+  SitToStandConfig sit_to_stand{};
+  PosturalGains postural{};
+  double torque_limit_Nm = 60.0;       // saturation; the model's effort limit if lower
+  double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
+  SensorLimits sensor_limits{};
+
+  // Where the agents are at start: the world pose of each one's anchor contact frame (the
+  // robot's left thigh contact on the chair, the partner's left sole on the ground).
+  Eigen::Matrix3d robot_anchor_R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d robot_anchor_p_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d partner_anchor_R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d partner_anchor_p_m = Eigen::Vector3d(0.6, 0.07, 0.0);
+  // The agents face each other: the partner's left hand holds the bar at the robot's right.
+  bool facing = true;
+  bool bar_held = true;  // mutual hand contacts are modelled (ignored in kRobotOnly)
+};
+
+}  // namespace pact::firmware

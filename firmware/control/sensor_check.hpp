@@ -1,0 +1,50 @@
+// Sensor plausibility: NaN, infinity, invalid flags and impossible values become fault bits.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "control/controller_config.hpp"
+#include "control/tick_status.hpp"
+#include "pact/hal/sensor_frame.hpp"
+
+namespace pact::firmware {
+
+// Fault bits for one agent's samples; the model gives the joints' position limits.
+template <typename Model, int kJoints>
+std::uint32_t check_sensors(const hal::AgentSensors<kJoints>& s, const SensorLimits& lim,
+                            bool wrenches_required) noexcept {
+  static_assert(kJoints == Model::kNumJoints, "sensor frame and model disagree on joints");
+  std::uint32_t faults = 0;
+  for (int j = 0; j < kJoints; ++j) {
+    const hal::JointSample& x = s.joints[j];
+    if (!x.valid) faults |= kFaultSensorInvalid;
+    if (!std::isfinite(x.position_rad) || !std::isfinite(x.velocity_rad_s) ||
+        !std::isfinite(x.torque_Nm)) {
+      faults |= kFaultSensorNonFinite;
+      continue;
+    }
+    const auto& limits = Model::kJointLimits[j];
+    if (x.position_rad < limits.lower_rad - lim.position_margin_rad ||
+        x.position_rad > limits.upper_rad + lim.position_margin_rad ||
+        std::abs(x.velocity_rad_s) > lim.joint_velocity_rad_s ||
+        std::abs(x.torque_Nm) > lim.joint_torque_Nm) {
+      faults |= kFaultSensorOutOfRange;
+    }
+  }
+  if (wrenches_required) {
+    for (const hal::WrenchSample& w : s.wrenches) {
+      if (!w.valid) faults |= kFaultSensorInvalid;
+      for (int k = 0; k < 6; ++k) {
+        if (!std::isfinite(w.wrench[k])) {
+          faults |= kFaultSensorNonFinite;
+        } else if (std::abs(w.wrench[k]) > (k < 3 ? lim.force_N : lim.moment_Nm)) {
+          faults |= kFaultSensorOutOfRange;
+        }
+      }
+    }
+  }
+  return faults;
+}
+
+}  // namespace pact::firmware

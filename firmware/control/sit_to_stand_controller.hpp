@@ -1,0 +1,366 @@
+// The controller tick: one entry point from a HAL sensor frame to the robot's torque commands
+// and a status struct. Estimation, both agents' dynamics, the coupled contact model, the
+// sit-to-stand state machine, the momentum task and the partner-aware law, in that order.
+// Everything here runs in the tick unless marked "allowed at init": no allocation, no throw.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "control/contact_set.hpp"
+#include "control/controller_config.hpp"
+#include "control/coupled_dynamics.hpp"
+#include "control/momentum_task.hpp"
+#include "control/partner_aware_law.hpp"
+#include "control/sensor_check.hpp"
+#include "control/tick_status.hpp"
+#include "estimation/base_estimator.hpp"
+#include "pact/hal/command_frame.hpp"
+#include "pact/hal/sensor_frame.hpp"
+#include "statemachine/sit_to_stand.hpp"
+#include "trajectory/min_jerk.hpp"
+
+namespace pact::firmware {
+
+template <typename ModelH, typename ModelR>
+class SitToStandController {
+ public:
+  static constexpr int kNH = ModelH::kNumJoints;
+  static constexpr int kNR = ModelR::kNumJoints;
+  static_assert(kNR <= kStatusMaxJoints, "status holds at most kStatusMaxJoints torques");
+  using Sensors = hal::SensorFrame<kNH, kNR>;
+  using Commands = hal::CommandFrame<kNR>;
+  using JointsH = Eigen::Matrix<double, kNH, 1>;
+  using JointsR = Eigen::Matrix<double, kNR, 1>;
+  using DofsR = Eigen::Matrix<double, ModelR::kNumDofs, 1>;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+  explicit SitToStandController(const ControllerConfig& config) noexcept
+      : config_(config), machine_(config.sit_to_stand), task_(config.momentum) {
+    set_postural_gains();
+    faults_ = kFaultNotInitialized;
+  }
+
+  // Anchors both agents' base estimates, makes the grasp, holds the CoM where it is. Call on
+  // the first sensor frame, and through reset() after a fault.
+  bool init(const Sensors& s) noexcept {
+    faults_ = 0;
+    using FH = typename ModelH::FrameId;
+    using FR = typename ModelR::FrameId;
+    if (!estimate_ok(s, true)) return false;
+    robot_estimator_ = {};
+    partner_estimator_ = {};
+    if (!robot_estimator_.init(FR::l_upper_leg_contact, config_.robot_anchor_R,
+                               config_.robot_anchor_p_m) ||
+        !partner_estimator_.init(FH::l_sole, config_.partner_anchor_R,
+                                 config_.partner_anchor_p_m)) {
+      faults_ |= kFaultEstimator;
+      return false;
+    }
+    if (!estimate(s)) return false;
+    contacts_.clear();
+    contacts_.add_partner_environment(static_cast<int>(FH::l_sole));
+    contacts_.add_partner_environment(static_cast<int>(FH::r_sole));
+    if (config_.bar_held) {
+      const FH h_hands[2] = {FH::l_hand_contact, FH::r_hand_contact};
+      const FR r_hands[2] = {config_.facing ? FR::r_hand_contact : FR::l_hand_contact,
+                             config_.facing ? FR::l_hand_contact : FR::r_hand_contact};
+      for (int k = 0; k < 2; ++k) {
+        const int hf = static_cast<int>(h_hands[k]), rf = static_cast<int>(r_hands[k]);
+        contacts_.add_mutual(hf, rf, dH_.frame_rotation[hf], dH_.frame_position_m[hf],
+                             dR_.frame_position_m[rf]);
+      }
+    }
+    set_robot_contacts(RobotContacts::kUpperLegs);
+    machine_.reset(s.time_s);
+    com_reference_.hold(dR_.com_position_m);
+    task_.reset(ModelR::kTotalMass_kg, dR_.com_position_m, dR_.com_position_m);
+    set_posture(machine_.parameters().posture_rad);
+    last_time_s_ = s.time_s;
+    return true;
+  }
+
+  // Clears latched faults and starts again from the measured state (allowed only on an
+  // explicit operator request).
+  bool reset(const Sensors& s) noexcept { return init(s); }
+
+  // A fault from outside the controller (e-stop, lost device, missed deadline): latched.
+  void raise_fault(std::uint32_t bits) noexcept { faults_ |= bits; }
+
+  void tick(const Sensors& s, Commands& cmd, TickStatus& st) noexcept {
+    ++tick_count_;
+    const double dt_s = std::clamp(s.time_s - last_time_s_, 0.0, 10.0 * config_.period_s);
+    last_time_s_ = s.time_s;
+    if (faults_ == 0) control(s, dt_s, cmd);
+    if (faults_ != 0) safe_commands(cmd);
+    fill_status(s, cmd, st);
+  }
+
+  std::uint32_t faults() const noexcept { return faults_; }
+  const SitToStand& state_machine() const noexcept { return machine_; }
+  const typename ModelR::Data& robot_data() const noexcept { return dR_; }
+  const typename ModelH::Data& partner_data() const noexcept { return dH_; }
+  const CoupledDynamics<ModelH, ModelR>& coupled() const noexcept { return coupled_; }
+  const ContactSet& contacts() const noexcept { return contacts_; }
+
+ private:
+  void control(const Sensors& s, double dt_s, Commands& cmd) noexcept {
+    if (!estimate_ok(s, true) || !estimate(s)) return;
+    step_state_machine(s);
+    const auto ref = com_reference_.sample(s.time_s);
+    task_.update(dt_s, dR_.centroidal_momentum, dR_.com_position_m, ref.position, ref.velocity,
+                 ref.acceleration);
+
+    // The coupled model: all contacts, or in robot-only mode R's own contacts with the
+    // measured hand wrenches as a known force.
+    JointsH tau_H;
+    for (int j = 0; j < kNH; ++j) tau_H(j) = s.partner.joints[j].torque_Nm;
+    if (config_.mode == ControlMode::kRobotOnly) {
+      ContactSet own;
+      for (int i = 0; i < contacts_.count(); ++i) {
+        if (contacts_[i].kind == ContactKind::kRobotEnvironment) own.add(contacts_[i]);
+      }
+      const DofsR known = measured_hand_force(s);
+      coupled_.update(own, dH_, dR_, &known);
+    } else {
+      coupled_.update(contacts_, dH_, dR_);
+    }
+    Eigen::Matrix<double, 6, kNR> A;
+    Vector6 b_H, c;
+    coupled_.robot_task(dR_.centroidal_matrix, dR_.centroidal_bias, tau_H, A, b_H, c);
+
+    // Postural torque for the null space: PD toward the state's posture plus gravity.
+    JointsR tau_0;
+    for (int j = 0; j < kNR; ++j) {
+      const hal::JointSample& x = s.robot.joints[j];
+      tau_0(j) = dR_.gravity_forces(6 + j) + kp_(j) * (posture_(j) - x.position_rad) -
+                 kd_(j) * x.velocity_rad_s;
+    }
+    JointsR tau;
+    law_.compute(config_.mode, config_.law, A, b_H, c, task_.error(), task_.desired_rate(),
+                 task_.integral(), tau_0, tau, terms_);
+    coupled_.contact_wrenches(tau_H, tau, wrenches_);
+
+    limited_ = 0;
+    for (int j = 0; j < kNR; ++j) {
+      if (!std::isfinite(tau(j))) {
+        faults_ |= kFaultCommandNonFinite;
+        return;
+      }
+      const double limit = torque_limit_(j);
+      if (std::abs(tau(j)) > limit) {
+        tau(j) = std::copysign(limit, tau(j));
+        limited_ |= 1u << j;
+      }
+      cmd.joints[j] = {hal::JointMode::kTorque, tau(j), 0.0};
+    }
+  }
+
+  bool estimate_ok(const Sensors& s, bool wrenches) noexcept {
+    const std::uint32_t f =
+        check_sensors<ModelR>(s.robot, config_.sensor_limits, wrenches) |
+        check_sensors<ModelH>(s.partner, config_.sensor_limits, false) |
+        (std::isfinite(s.time_s) ? 0u : static_cast<std::uint32_t>(kFaultSensorNonFinite));
+    faults_ |= f;
+    return f == 0;
+  }
+
+  // Both agents' base from kinematics, then their full dynamics.
+  bool estimate(const Sensors& s) noexcept {
+    JointsR sR, dsR;
+    for (int j = 0; j < kNR; ++j) {
+      sR(j) = s.robot.joints[j].position_rad;
+      dsR(j) = s.robot.joints[j].velocity_rad_s;
+    }
+    JointsH sH, dsH;
+    for (int j = 0; j < kNH; ++j) {
+      sH(j) = s.partner.joints[j].position_rad;
+      dsH(j) = s.partner.joints[j].velocity_rad_s;
+    }
+    if (!robot_estimator_.update(sR, dsR, dR_) || !partner_estimator_.update(sH, dsH, dH_)) {
+      faults_ |= kFaultEstimator;
+      return false;
+    }
+    ModelR::update_all(robot_estimator_.configuration(), robot_estimator_.velocity(), dR_);
+    ModelH::update_all(partner_estimator_.configuration(), partner_estimator_.velocity(), dH_);
+    return true;
+  }
+
+  // World-frame force of a wrench sample measured in the contact frame `frame` of R.
+  Eigen::Vector3d world_force(const hal::WrenchSample& w,
+                              typename ModelR::FrameId frame) const noexcept {
+    return dR_.frame_rotation[static_cast<int>(frame)] *
+           Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
+  }
+
+  void step_state_machine(const Sensors& s) noexcept {
+    using FR = typename ModelR::FrameId;
+    using hal::WrenchSite;
+    SitToStandInputs in;
+    in.time_s = s.time_s;
+    in.left_hand_force_x_N =
+        world_force(s.robot.wrench(WrenchSite::kLeftHand), FR::l_hand_contact).x();
+    in.right_hand_force_x_N =
+        world_force(s.robot.wrench(WrenchSite::kRightHand), FR::r_hand_contact).x();
+    in.left_foot_force_z_N = world_force(s.robot.wrench(WrenchSite::kLeftFoot), FR::l_sole).z();
+    in.right_foot_force_z_N = world_force(s.robot.wrench(WrenchSite::kRightFoot), FR::r_sole).z();
+    if (!machine_.step(in)) return;
+    // Entering a state: its contacts, its posture, and a CoM move from where the reference is
+    // now to the measured CoM plus the state's delta (as the authors' implementation does).
+    const StateParameters& p = machine_.parameters();
+    if (p.contacts == RobotContacts::kFeet && robot_contacts_ != RobotContacts::kFeet) {
+      set_robot_contacts(RobotContacts::kFeet);
+      robot_estimator_.reanchor(FR::l_sole, dR_);
+    }
+    set_posture(p.posture_rad);
+    const auto now = com_reference_.sample(s.time_s);
+    com_reference_.start(now.position, dR_.com_position_m + p.com_delta_m, s.time_s,
+                         p.com_duration_s);
+  }
+
+  void set_robot_contacts(RobotContacts which) noexcept {
+    using FR = typename ModelR::FrameId;
+    contacts_.remove_robot_environment();
+    const bool feet = which == RobotContacts::kFeet;
+    contacts_.add_robot_environment(static_cast<int>(feet ? FR::l_sole : FR::l_upper_leg_contact));
+    contacts_.add_robot_environment(static_cast<int>(feet ? FR::r_sole : FR::r_upper_leg_contact));
+    robot_contacts_ = which;
+  }
+
+  // sum over the hands of J_hand^T w: the measured pull of the bar as a generalized force on R.
+  DofsR measured_hand_force(const Sensors& s) const noexcept {
+    using FR = typename ModelR::FrameId;
+    DofsR f = DofsR::Zero();
+    const std::pair<hal::WrenchSite, FR> hands[2] = {
+        {hal::WrenchSite::kLeftHand, FR::l_hand_contact},
+        {hal::WrenchSite::kRightHand, FR::r_hand_contact}};
+    for (const auto& [site, frame] : hands) {
+      const hal::WrenchSample& w = s.robot.wrench(site);
+      const int i = static_cast<int>(frame);
+      Vector6 world;
+      world.template head<3>() =
+          dR_.frame_rotation[i] * Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
+      world.template tail<3>() =
+          dR_.frame_rotation[i] * Eigen::Vector3d(w.wrench[3], w.wrench[4], w.wrench[5]);
+      f.noalias() += dR_.frame_jacobian[i].transpose() * world;
+    }
+    return f;
+  }
+
+  void set_postural_gains() noexcept {
+    using J = typename ModelR::Joint;
+    const PosturalGains& g = config_.postural;
+    kp_.setZero();
+    auto set = [&](J j, double k) { kp_(static_cast<int>(j)) = k; };
+    set(J::torso_pitch, g.torso_Nm_rad[0]);
+    set(J::torso_roll, g.torso_Nm_rad[1]);
+    set(J::torso_yaw, g.torso_Nm_rad[2]);
+    const J arms[2][4] = {{J::l_shoulder_pitch, J::l_shoulder_roll, J::l_shoulder_yaw, J::l_elbow},
+                          {J::r_shoulder_pitch, J::r_shoulder_roll, J::r_shoulder_yaw, J::r_elbow}};
+    const J legs[2][6] = {
+        {J::l_hip_pitch, J::l_hip_roll, J::l_hip_yaw, J::l_knee, J::l_ankle_pitch, J::l_ankle_roll},
+        {J::r_hip_pitch, J::r_hip_roll, J::r_hip_yaw, J::r_knee, J::r_ankle_pitch,
+         J::r_ankle_roll}};
+    for (const auto& arm : arms) {
+      for (int k = 0; k < 4; ++k) set(arm[k], g.arm_Nm_rad[k]);
+    }
+    for (const auto& leg : legs) {
+      for (int k = 0; k < 6; ++k) set(leg[k], g.leg_Nm_rad[k]);
+    }
+    for (int j = 0; j < kNR; ++j) {
+      kd_(j) = 2.0 * std::sqrt(kp_(j) * g.nominal_inertia_kgm2);
+      torque_limit_(j) = std::min(config_.torque_limit_Nm, ModelR::kJointLimits[j].effort_Nm);
+    }
+  }
+
+  void set_posture(const PostureReference& p) noexcept {
+    using J = typename ModelR::Joint;
+    posture_.setZero();
+    auto set = [&](J j, double v) { posture_(static_cast<int>(j)) = v; };
+    set(J::torso_pitch, p.torso_pitch);
+    for (const auto& [sp, sr, sy, el] :
+         {std::array<J, 4>{J::l_shoulder_pitch, J::l_shoulder_roll, J::l_shoulder_yaw, J::l_elbow},
+          std::array<J, 4>{J::r_shoulder_pitch, J::r_shoulder_roll, J::r_shoulder_yaw,
+                           J::r_elbow}}) {
+      set(sp, p.shoulder_pitch);
+      set(sr, p.shoulder_roll);
+      set(sy, p.shoulder_yaw);
+      set(el, p.elbow);
+    }
+    for (const auto& [hp, hr, kn, ap] :
+         {std::array<J, 4>{J::l_hip_pitch, J::l_hip_roll, J::l_knee, J::l_ankle_pitch},
+          std::array<J, 4>{J::r_hip_pitch, J::r_hip_roll, J::r_knee, J::r_ankle_pitch}}) {
+      set(hp, p.hip_pitch);
+      set(hr, p.hip_roll);
+      set(kn, p.knee);
+      set(ap, p.ankle_pitch);
+    }
+  }
+
+  void safe_commands(Commands& cmd) const noexcept {
+    for (int j = 0; j < kNR; ++j) {
+      cmd.joints[j] = {hal::JointMode::kDamping, 0.0, config_.safe_damping_Nm_s_rad};
+    }
+  }
+
+  void fill_status(const Sensors& s, const Commands& cmd, TickStatus& st) const noexcept {
+    st.tick = tick_count_;
+    st.time_s = s.time_s;
+    st.state = machine_.state();
+    st.mode = config_.mode;
+    st.faults = faults_;
+    st.safe_state = faults_ != 0;
+    st.torque_limited_joints = limited_;
+    st.alpha = terms_.alpha;
+    st.V = terms_.V;
+    st.dV_predicted = terms_.dV_predicted;
+    for (int k = 0; k < 6; ++k) {
+      st.chi[k] = dR_.centroidal_momentum(k);
+      st.chi_desired[k] = task_.desired()(k);
+      st.chi_error[k] = task_.error()(k);
+    }
+    const auto ref = com_reference_.sample(s.time_s);
+    for (int k = 0; k < 3; ++k) {
+      st.com_m[k] = dR_.com_position_m(k);
+      st.com_desired_m[k] = ref.position(k);
+    }
+    st.contact_count = coupled_.rows() / 6;
+    for (int i = 0; i < kMaxContacts; ++i) {
+      st.contact_kinds[i] =
+          i < contacts_.count() ? contacts_[i].kind : ContactKind::kRobotEnvironment;
+    }
+    for (int k = 0; k < kMaxConstraintRows; ++k) {
+      st.contact_wrenches[k] = k < wrenches_.size() ? wrenches_(k) : 0.0;
+    }
+    st.dropped_pivots = coupled_.dropped_pivots();
+    st.num_joints = kNR;
+    for (int j = 0; j < kNR; ++j) {
+      st.torque_command_Nm[j] =
+          cmd.joints[j].mode == hal::JointMode::kTorque ? cmd.joints[j].setpoint : 0.0;
+    }
+    st.transitions = static_cast<std::uint32_t>(machine_.log().count());
+  }
+
+  ControllerConfig config_;
+  SitToStand machine_;
+  MomentumTask task_;
+  PartnerAwareLaw<6, kNR> law_;
+  LawTerms<6> terms_;
+  MinJerk<3> com_reference_;
+  BaseEstimator<ModelR> robot_estimator_;
+  BaseEstimator<ModelH> partner_estimator_;
+  typename ModelR::Data dR_;
+  typename ModelH::Data dH_;
+  CoupledDynamics<ModelH, ModelR> coupled_;
+  typename CoupledDynamics<ModelH, ModelR>::RowsVector wrenches_;
+  ContactSet contacts_;
+  RobotContacts robot_contacts_ = RobotContacts::kUpperLegs;
+  JointsR kp_, kd_, posture_, torque_limit_;
+  std::uint32_t faults_ = 0;
+  std::uint32_t limited_ = 0;
+  std::uint64_t tick_count_ = 0;
+  double last_time_s_ = 0.0;
+};
+
+}  // namespace pact::firmware

@@ -1,0 +1,55 @@
+// What one controller tick reports: plain data a logger or telemetry copies out as it is.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "control/contact_set.hpp"
+#include "control/partner_aware_law.hpp"
+#include "statemachine/sit_to_stand.hpp"
+
+namespace pact::firmware {
+
+// Fault bits: stable numbers. Any fault latches the safe state until an explicit reset.
+enum Fault : std::uint32_t {
+  kFaultNotInitialized = 1u << 0,
+  kFaultSensorNonFinite = 1u << 1,   // NaN or infinity in a sensor value
+  kFaultSensorInvalid = 1u << 2,     // a device flagged its sample invalid
+  kFaultSensorOutOfRange = 1u << 3,  // finite but impossible (beyond limits, too fast, too big)
+  kFaultCommandNonFinite = 1u << 4,  // the law produced NaN: never sent
+  kFaultEstimator = 1u << 5,         // the base estimate could not be formed
+  kFaultExternal = 1u << 6,          // set by the caller (e-stop, a lost device, a missed deadline)
+};
+
+inline constexpr int kStatusMaxJoints = 32;
+
+struct TickStatus {
+  std::uint64_t tick = 0;
+  double time_s = 0.0;
+  SitToStandState state = SitToStandState::kBalancingSeated;
+  ControlMode mode = ControlMode::kPartnerAware;
+  std::uint32_t faults = 0;                 // latched fault bits
+  std::uint32_t torque_limited_joints = 0;  // bit j: joint j saturated this tick (not a fault)
+  bool safe_state = true;                   // commands are zero torque plus damping
+
+  double alpha = 0.0;  // partner's contribution along the task error (< 0: it helps)
+  double V = 0.0;      // Lyapunov function
+  double dV_predicted = 0.0;
+  std::array<double, 6> chi{};  // centroidal momentum [linear; angular]
+  std::array<double, 6> chi_desired{};
+  std::array<double, 6> chi_error{};
+  std::array<double, 3> com_m{};
+  std::array<double, 3> com_desired_m{};
+
+  int contact_count = 0;
+  std::array<ContactKind, kMaxContacts> contact_kinds{};
+  std::array<double, kMaxConstraintRows> contact_wrenches{};  // f*, 6 per contact, world axes
+  int dropped_pivots = 0;                                     // rank lost by Gamma this tick
+
+  int num_joints = 0;
+  std::array<double, kStatusMaxJoints> torque_command_Nm{};
+  std::uint32_t transitions = 0;  // count so far
+  double compute_time_s = 0.0;    // filled by the loop that times the tick
+};
+
+}  // namespace pact::firmware

@@ -1,0 +1,192 @@
+// The controller's one entry point: from a HAL sensor frame to torque commands and a status,
+// without allocating; faults (NaN, impossible or invalid samples) latch the safe state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "allocation_counter.hpp"
+#include "control/sit_to_stand_controller.hpp"
+#include "pact_icub_algorithms.hpp"
+
+namespace {
+
+using Model = pact::model::pact_icub::Model;
+using J = Model::Joint;
+using Controller = pact::firmware::SitToStandController<Model, Model>;
+using Sensors = Controller::Sensors;
+using Commands = Controller::Commands;
+using pact::firmware::TickStatus;
+using pact::hal::JointMode;
+
+void set(pact::hal::AgentSensors<Model::kNumJoints>& a, J j, double rad) {
+  a.joints[static_cast<int>(j)].position_rad = rad;
+}
+
+// The seated robot and the standing partner with its arms forward, all samples valid.
+Sensors seated_frame(double t_s) {
+  Sensors s;
+  s.time_s = t_s;
+  for (auto* a : {&s.robot, &s.partner}) {
+    for (auto& j : a->joints) j = {0.0, 0.0, 0.0, 0, true};
+    for (auto& w : a->wrenches) w.valid = true;
+    a->imu.valid = true;
+  }
+  for (auto [hp, kn, ap] : {std::array<J, 3>{J::l_hip_pitch, J::l_knee, J::l_ankle_pitch},
+                            std::array<J, 3>{J::r_hip_pitch, J::r_knee, J::r_ankle_pitch}}) {
+    set(s.robot, hp, 1.54);
+    set(s.robot, kn, -1.74);
+    set(s.robot, ap, -0.28);
+  }
+  for (auto* a : {&s.robot, &s.partner}) {
+    for (auto [sp, el] : {std::array<J, 2>{J::l_shoulder_pitch, J::l_elbow},
+                          std::array<J, 2>{J::r_shoulder_pitch, J::r_elbow}}) {
+      set(*a, sp, -1.3);
+      set(*a, el, 0.5);
+    }
+  }
+  return s;
+}
+
+class ControllerTick : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    controller_ = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
+    ASSERT_TRUE(controller_->init(seated_frame(0.0)));
+  }
+  void expect_safe(const Commands& cmd) {
+    for (const auto& j : cmd.joints) {
+      EXPECT_EQ(j.mode, JointMode::kDamping);
+      EXPECT_EQ(j.setpoint, 0.0);
+      EXPECT_GT(j.damping_Nm_s_rad, 0.0);
+    }
+  }
+  std::unique_ptr<Controller> controller_;
+  Commands cmd_;
+  TickStatus status_;
+};
+
+TEST_F(ControllerTick, CommandsFiniteTorquesWithinLimits) {
+  for (int k = 1; k <= 100; ++k) controller_->tick(seated_frame(0.001 * k), cmd_, status_);
+  EXPECT_EQ(status_.faults, 0u);
+  EXPECT_FALSE(status_.safe_state);
+  EXPECT_EQ(status_.tick, 100u);
+  EXPECT_EQ(status_.state, pact::firmware::SitToStandState::kBalancingSeated);
+  EXPECT_EQ(status_.contact_count, 6);
+  for (int j = 0; j < Model::kNumJoints; ++j) {
+    EXPECT_EQ(cmd_.joints[j].mode, JointMode::kTorque);
+    EXPECT_TRUE(std::isfinite(cmd_.joints[j].setpoint));
+    EXPECT_LE(std::abs(cmd_.joints[j].setpoint), Model::kJointLimits[j].effort_Nm + 1e-12);
+  }
+  EXPECT_TRUE(std::isfinite(status_.alpha));
+  EXPECT_TRUE(std::isfinite(status_.V));
+}
+
+TEST_F(ControllerTick, AllocatesNothingOver10000Ticks) {
+  if (!pact::test::allocation_counting_available()) GTEST_SKIP() << "no counting under ASan";
+  Sensors s = seated_frame(0.0);
+  std::size_t allocations = 0;
+  {
+    pact::test::AllocationCounter counter;
+    for (int k = 1; k <= 10000; ++k) {
+      s.time_s = 0.001 * k;
+      s.robot.joints[static_cast<int>(J::l_knee)].position_rad = -1.74 + 0.01 * std::sin(0.01 * k);
+      s.robot.joints[static_cast<int>(J::l_knee)].velocity_rad_s = 0.1 * std::cos(0.01 * k);
+      controller_->tick(s, cmd_, status_);
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(status_.faults, 0u);
+}
+
+// Every kind of sensor value, poisoned one at a time.
+TEST_F(ControllerTick, NonFiniteSensorValuesLatchTheSafeState) {
+  const double poisons[] = {std::numeric_limits<double>::quiet_NaN(),
+                            std::numeric_limits<double>::infinity()};
+  int cases = 0;
+  for (double poison : poisons) {
+    for (int field = 0; field < 3 * Model::kNumJoints * 2 + 6 * 6 + 1; ++field) {
+      ASSERT_TRUE(controller_->reset(seated_frame(0.0)));
+      Sensors s = seated_frame(0.001);
+      int f = field;
+      if (f == 0) {
+        s.time_s = poison;
+      } else if ((f -= 1) < 3 * Model::kNumJoints * 2) {
+        auto& agent = f < 3 * Model::kNumJoints ? s.robot : s.partner;
+        const int g = f % (3 * Model::kNumJoints);
+        auto& joint = agent.joints[g / 3];
+        (g % 3 == 0   ? joint.position_rad
+         : g % 3 == 1 ? joint.velocity_rad_s
+                      : joint.torque_Nm) = poison;
+      } else {
+        f -= 3 * Model::kNumJoints * 2;
+        s.robot.wrenches[f / 6].wrench[f % 6] = poison;
+      }
+      controller_->tick(s, cmd_, status_);
+      EXPECT_NE(status_.faults & pact::firmware::kFaultSensorNonFinite, 0u) << "field " << field;
+      EXPECT_TRUE(status_.safe_state);
+      expect_safe(cmd_);
+      // Latched: good data afterwards does not re-enable.
+      controller_->tick(seated_frame(0.002), cmd_, status_);
+      EXPECT_TRUE(status_.safe_state);
+      expect_safe(cmd_);
+      ++cases;
+    }
+  }
+  EXPECT_EQ(cases, 2 * (1 + 6 * Model::kNumJoints + 36));
+  // An explicit reset re-enables.
+  ASSERT_TRUE(controller_->reset(seated_frame(0.003)));
+  controller_->tick(seated_frame(0.004), cmd_, status_);
+  EXPECT_EQ(status_.faults, 0u);
+  EXPECT_EQ(cmd_.joints[0].mode, JointMode::kTorque);
+}
+
+TEST_F(ControllerTick, ImpossibleOrInvalidSamplesFault) {
+  Sensors s = seated_frame(0.001);
+  s.robot.joints[static_cast<int>(J::l_knee)].position_rad = 3.0;  // knee limit is 0.07 rad
+  controller_->tick(s, cmd_, status_);
+  EXPECT_NE(status_.faults & pact::firmware::kFaultSensorOutOfRange, 0u);
+  expect_safe(cmd_);
+
+  ASSERT_TRUE(controller_->reset(seated_frame(0.0)));
+  s = seated_frame(0.001);
+  s.partner.joints[3].valid = false;
+  controller_->tick(s, cmd_, status_);
+  EXPECT_NE(status_.faults & pact::firmware::kFaultSensorInvalid, 0u);
+  expect_safe(cmd_);
+
+  ASSERT_TRUE(controller_->reset(seated_frame(0.0)));
+  controller_->raise_fault(pact::firmware::kFaultExternal);  // e-stop
+  controller_->tick(seated_frame(0.001), cmd_, status_);
+  EXPECT_TRUE(status_.safe_state);
+  expect_safe(cmd_);
+}
+
+TEST_F(ControllerTick, AHandPullStartsTheCoMMove) {
+  Sensors s = seated_frame(0.0);
+  for (int k = 1; k <= 3500; ++k) {
+    s.time_s = 0.001 * k;
+    if (k > 100) {
+      // 20 N along world +x at both hands, given in each hand's contact frame.
+      for (auto [site, frame] :
+           {std::pair{pact::hal::WrenchSite::kLeftHand, Model::FrameId::l_hand_contact},
+            std::pair{pact::hal::WrenchSite::kRightHand, Model::FrameId::r_hand_contact}}) {
+        const Eigen::Vector3d local =
+            controller_->robot_data().frame_rotation[static_cast<int>(frame)].transpose() *
+            Eigen::Vector3d(20.0, 0.0, 0.0);
+        auto& w = s.robot.wrenches[static_cast<int>(site)].wrench;
+        w = {local.x(), local.y(), local.z(), 0.0, 0.0, 0.0};
+      }
+    }
+    controller_->tick(s, cmd_, status_);
+  }
+  EXPECT_EQ(status_.state, pact::firmware::SitToStandState::kMoveComForward);
+  EXPECT_EQ(status_.transitions, 1u);
+  EXPECT_NEAR(controller_->state_machine().state_entry_time_s(), 3.001, 1e-9);
+  // The CoM reference has started forward: 0.499 s into a 0.5 s move of +0.1167 m.
+  EXPECT_GT(status_.com_desired_m[0] - status_.com_m[0], 0.05);
+}
+
+}  // namespace

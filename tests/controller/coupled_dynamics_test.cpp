@@ -1,0 +1,298 @@
+// The coupled wrenches against a dense KKT solve of the composite system (test-only code), and
+// the partner-aware law against its Lyapunov inequality, computed from the composite forward
+// dynamics under the commanded torque.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "control/coupled_dynamics.hpp"
+#include "control/momentum_task.hpp"
+#include "control/partner_aware_law.hpp"
+#include "pact_icub_algorithms.hpp"
+
+namespace {
+
+using Model = pact::model::pact_icub::Model;
+using Frame = pact::model::pact_icub::FrameId;
+using pact::firmware::ContactSet;
+using pact::firmware::ControlMode;
+using Coupled = pact::firmware::CoupledDynamics<Model, Model>;
+constexpr int kN = Model::kNumJoints;
+constexpr int kNv = Model::kNumDofs;
+using Joints = Eigen::Matrix<double, kN, 1>;
+using Dofs = Eigen::Matrix<double, kNv, 1>;
+
+int id(Frame frame) {
+  return static_cast<int>(frame);
+}
+
+struct Agent {
+  Model::Configuration q;
+  Dofs nu;
+  Model::Data d;
+};
+
+// The dense KKT system [[M, -Q^T], [Q, 0]] [dV; f] = [B tau - h; -dQ V], solved by a complete
+// orthogonal decomposition: with redundant contacts f is not unique and this gives the
+// minimum-norm one; dV and Q^T f are unique either way.
+struct KktSolution {
+  Eigen::VectorXd dV, f;
+};
+
+KktSolution kkt(const Agent& H, const Agent& R, const Coupled& c, const Joints& tau_H,
+                const Joints& tau_R) {
+  const int n = 2 * kNv, m = c.rows();
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + m, n + m);
+  K.block(0, 0, kNv, kNv) = H.d.mass_matrix;
+  K.block(kNv, kNv, kNv, kNv) = R.d.mass_matrix;
+  Eigen::MatrixXd Q(m, n);
+  Q << c.QH(), c.QR();
+  K.block(0, n, n, m) = -Q.transpose();
+  K.block(n, 0, m, n) = Q;
+  Eigen::VectorXd rhs(n + m);
+  rhs.head(kNv) = -H.d.bias_forces;
+  rhs.segment(6, kN) += tau_H;
+  rhs.segment(kNv, kNv) = -R.d.bias_forces;
+  rhs.segment(kNv + 6, kN) += tau_R;
+  rhs.tail(m) = -c.dQV();
+  const Eigen::VectorXd x = K.completeOrthogonalDecomposition().solve(rhs);
+  return {x.head(n), x.tail(m)};
+}
+
+class CoupledDynamicsTest : public ::testing::Test {
+ protected:
+  void randomize(Agent& a) {
+    a.q.base_position_m = Eigen::Vector3d::Random();
+    a.q.base_rotation = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    for (int j = 0; j < kN; ++j) a.q.joint_positions_rad(j) = uniform_(rng_);
+    for (int i = 0; i < kNv; ++i) a.nu(i) = uniform_(rng_);
+    Model::update_all(a.q, a.nu, a.d);
+  }
+  // Velocities consistent with the contacts, Q V = 0, as on the real system. With redundant
+  // contacts only such states have a dQ V in the range of Q (a solution of Q dV = -dQ V).
+  void make_consistent(const ContactSet& contacts) {
+    coupled_.update(contacts, H_.d, R_.d);
+    Eigen::MatrixXd Q(coupled_.rows(), 2 * kNv);
+    Q << coupled_.QH(), coupled_.QR();
+    Eigen::VectorXd V(2 * kNv);
+    V << H_.nu, R_.nu;
+    V -= Q.completeOrthogonalDecomposition().solve(Q * V);
+    H_.nu = V.head(kNv);
+    R_.nu = V.tail(kNv);
+    Model::update_all(H_.q, H_.nu, H_.d);
+    Model::update_all(R_.q, R_.nu, R_.d);
+  }
+  Joints random_torque(double scale) {
+    Joints t;
+    for (int j = 0; j < kN; ++j) t(j) = scale * uniform_(rng_);
+    return t;
+  }
+  // The experiment's three contact sets (and one without the bar).
+  ContactSet contact_set(int which) {
+    ContactSet s;
+    s.add_partner_environment(id(Frame::l_sole));
+    s.add_partner_environment(id(Frame::r_sole));
+    if (which == 0 || which == 2) {
+      s.add_robot_environment(id(Frame::l_upper_leg_contact));
+      s.add_robot_environment(id(Frame::r_upper_leg_contact));
+    } else {
+      s.add_robot_environment(id(Frame::l_sole));
+      s.add_robot_environment(id(Frame::r_sole));
+    }
+    if (which != 2) {
+      for (Frame hand : {Frame::l_hand_contact, Frame::r_hand_contact}) {
+        s.add_mutual(
+            id(hand),
+            id(hand == Frame::l_hand_contact ? Frame::r_hand_contact : Frame::l_hand_contact),
+            H_.d.frame_rotation[id(hand)], H_.d.frame_position_m[id(hand)],
+            R_.d.frame_position_m[id(hand == Frame::l_hand_contact ? Frame::r_hand_contact
+                                                                   : Frame::l_hand_contact)]);
+      }
+    }
+    return s;
+  }
+  std::mt19937 rng_{42};
+  std::uniform_real_distribution<double> uniform_{-1.0, 1.0};
+  Agent H_, R_;
+  Coupled coupled_;
+};
+
+TEST_F(CoupledDynamicsTest, WrenchesEqualTheKktMultiplierAndKeepTheConstraints) {
+  for (int n = 0; n < 60; ++n) {
+    randomize(H_);
+    randomize(R_);
+    const ContactSet contacts = contact_set(n % 4);
+    make_consistent(contacts);
+    coupled_.update(contacts, H_.d, R_.d);
+    // Seated on both thighs (sets 0 and 2) Gamma has rank 6 n - 1 for this robot, always.
+    const bool seated = n % 4 == 0 || n % 4 == 2;
+    EXPECT_EQ(coupled_.dropped_pivots(), seated ? 1 : 0) << "contact set " << n % 4;
+    const Joints tau_H = random_torque(20.0), tau_R = random_torque(20.0);
+    Coupled::RowsVector f;
+    coupled_.contact_wrenches(tau_H, tau_R, f);
+    const KktSolution ref = kkt(H_, R_, coupled_, tau_H, tau_R);
+    if (!seated) {
+      EXPECT_LT((f - ref.f).norm(), 1e-9 * ref.f.norm()) << "contact set " << n % 4;
+    }
+    // The generalized contact force Q^T f* is unique: it must agree in every case.
+    Eigen::VectorXd Qtf(2 * kNv), Qtf_ref(2 * kNv);
+    Qtf << coupled_.QH().transpose() * f, coupled_.QR().transpose() * f;
+    Qtf_ref << coupled_.QH().transpose() * ref.f, coupled_.QR().transpose() * ref.f;
+    EXPECT_LT((Qtf - Qtf_ref).norm(), 1e-9 * Qtf_ref.norm()) << "contact set " << n % 4;
+    // The same f* from the explicit gains G1, G2, G3.
+    Coupled::RowsBy<kN> G1;
+    Coupled::RowsBy<kN> G2;
+    coupled_.explicit_gains(G1, G2);
+    const Eigen::VectorXd f_gains = G1 * tau_H + G2 * tau_R + coupled_.G3();
+    EXPECT_LT((f_gains - f).norm(), 1e-9 * f.norm());
+    // Q dV + dQ V = 0 for the accelerations that f* produces.
+    Dofs dnu_H = -H_.d.bias_forces, dnu_R = -R_.d.bias_forces;
+    dnu_H.tail<kN>() += tau_H;
+    dnu_R.tail<kN>() += tau_R;
+    dnu_H += coupled_.QH().transpose() * f;
+    dnu_R += coupled_.QR().transpose() * f;
+    Model::solve_mass_matrix(H_.d, dnu_H.data());
+    Model::solve_mass_matrix(R_.d, dnu_R.data());
+    const Eigen::VectorXd residual = coupled_.QH() * dnu_H + coupled_.QR() * dnu_R + coupled_.dQV();
+    const double scale = coupled_.dQV().norm() + coupled_.QH().norm() * dnu_H.norm() +
+                         coupled_.QR().norm() * dnu_R.norm();
+    EXPECT_LT(residual.norm(), 1e-10 * scale);
+    EXPECT_LT((dnu_H - ref.dV.head(kNv)).norm(), 1e-9 * ref.dV.norm());
+    EXPECT_LT((dnu_R - ref.dV.tail(kNv)).norm(), 1e-9 * ref.dV.norm());
+  }
+}
+
+TEST_F(CoupledDynamicsTest, RedundantContactsAreDetectedAndSolvedFinitely) {
+  randomize(H_);
+  randomize(R_);
+  ContactSet s;
+  s.add_robot_environment(id(Frame::l_sole));
+  s.add_robot_environment(id(Frame::l_sole));  // the same constraint twice: Gamma singular
+  coupled_.update(s, H_.d, R_.d);
+  EXPECT_TRUE(coupled_.rank_deficient());
+  EXPECT_EQ(coupled_.dropped_pivots(), 6);
+  const Joints tau_R = random_torque(10);
+  Coupled::RowsVector f;
+  coupled_.contact_wrenches(random_torque(10), tau_R, f);
+  ASSERT_TRUE(f.allFinite());
+  // The sole still does not accelerate: the redundant rows are satisfied together.
+  Dofs dnu_R = -R_.d.bias_forces + coupled_.QR().transpose() * f;
+  dnu_R.tail<kN>() += tau_R;
+  Model::solve_mass_matrix(R_.d, dnu_R.data());
+  const Eigen::Matrix<double, 6, 1> a =
+      R_.d.frame_jacobian[id(Frame::l_sole)] * dnu_R + R_.d.frame_bias[id(Frame::l_sole)];
+  EXPECT_LT(a.norm(), 1e-9 * (R_.d.frame_jacobian[id(Frame::l_sole)].norm() * dnu_R.norm()));
+}
+
+TEST_F(CoupledDynamicsTest, CentroidalMomentumIgnoresJointTorquesAlone) {
+  randomize(R_);
+  for (int j = 0; j < kN; ++j) {
+    Dofs x = Dofs::Zero();
+    x(6 + j) = 1.0;
+    Model::solve_mass_matrix(R_.d, x.data());
+    EXPECT_LT((R_.d.centroidal_matrix * x).norm(), 1e-10 * R_.d.centroidal_matrix.norm());
+  }
+}
+
+// dV computed from the composite forward dynamics (the KKT solve) under tau_R of the law.
+struct TaskDraw {  // a random task state: CoM reference offsets and the partner's torques
+  Eigen::Vector3d com_d_at_reset, com_d, dcom_d, ddcom_d;
+  Joints tau_H, tau_0;
+};
+
+struct LyapunovCase {
+  double dV, KD_term, alpha, error_norm;
+  Joints tau_R;
+  Eigen::Matrix<double, 6, kN> Delta;
+  Eigen::Matrix<double, 6, 1> bracket;
+};
+
+class LyapunovTest : public CoupledDynamicsTest {
+ protected:
+  void SetUp() override {
+    gains_.K_d = Eigen::Matrix<double, 6, 1>(1.0, 1.2, 0.8, 1.5, 0.7, 1.1).asDiagonal();
+    gains_.K_p = Eigen::Matrix<double, 6, 1>(50, 50, 50, 2, 2, 2).asDiagonal();
+    gains_.K_D = Eigen::Matrix<double, 6, 1>(14, 14, 14, 2.8, 2.8, 2.8).asDiagonal();
+    gains_.pinv_damping = 0.0;  // exact pseudo-inverse
+  }
+  Eigen::Vector3d random3(double scale) {
+    return scale * Eigen::Vector3d(uniform_(rng_), uniform_(rng_), uniform_(rng_));
+  }
+  TaskDraw draw() {
+    return {random3(0.05), random3(0.05),       random3(0.2),
+            random3(1.0),  random_torque(30.0), random_torque(5.0)};
+  }
+  LyapunovCase run(ControlMode mode, const TaskDraw& t) {
+    make_consistent(contact_set(0));
+    coupled_.update(contact_set(0), H_.d, R_.d);
+    Eigen::Matrix<double, 6, kN> A;
+    Eigen::Matrix<double, 6, 1> b_H, c;
+    coupled_.robot_task<6>(R_.d.centroidal_matrix, R_.d.centroidal_bias, t.tau_H, A, b_H, c);
+    pact::firmware::MomentumTask task;
+    const Eigen::Vector3d com = R_.d.com_position_m;
+    task.reset(pact::model::pact_icub::kTotalMass_kg, com, com + t.com_d_at_reset);
+    task.update(0.001, R_.d.centroidal_momentum, com, com + t.com_d, t.dcom_d, t.ddcom_d);
+    LyapunovCase out;
+    pact::firmware::LawTerms<6> terms;
+    pact::firmware::PartnerAwareLaw<6, kN> law;
+    law.compute(mode, gains_, A, b_H, c, task.error(), task.desired_rate(), task.integral(),
+                t.tau_0, out.tau_R, terms);
+    const KktSolution sol = kkt(H_, R_, coupled_, t.tau_H, out.tau_R);
+    const Dofs dnu_R = sol.dV.tail(kNv);
+    const Eigen::Matrix<double, 6, 1> dchi = R_.d.centroidal_matrix * dnu_R + R_.d.centroidal_bias;
+    const auto& e = task.error();
+    out.dV = e.dot(gains_.K_d * (dchi - task.desired_rate())) + e.dot(gains_.K_p * task.integral());
+    out.KD_term = e.dot(gains_.K_D * e);
+    out.alpha = terms.alpha;
+    out.error_norm = terms.error_norm;
+    out.Delta = law.Delta();
+    out.bracket = terms.bracket;
+    return out;
+  }
+  pact::firmware::LawGains<6> gains_;
+};
+
+TEST_F(LyapunovTest, PartnerAwareLawMeetsItsLyapunovEquality) {
+  int helping = 0, hindering = 0;
+  for (int n = 0; n < 80; ++n) {
+    randomize(H_);
+    randomize(R_);
+    const LyapunovCase c = run(ControlMode::kPartnerAware, draw());
+    (c.alpha < 0 ? helping : hindering)++;
+    const double expected = -c.KD_term + std::min(0.0, c.alpha) * c.error_norm;
+    const double scale = std::abs(c.KD_term) + std::abs(c.alpha) * c.error_norm;
+    EXPECT_LT(std::abs(c.dV - expected), 1e-8 * scale) << "alpha " << c.alpha;
+    EXPECT_LE(c.dV, -c.KD_term + 1e-8 * scale);
+  }
+  EXPECT_GT(helping, 5);  // both signs of alpha were exercised
+  EXPECT_GT(hindering, 5);
+}
+
+TEST_F(LyapunovTest, CancelModeGivesTheNominalDecay) {
+  for (int n = 0; n < 40; ++n) {
+    randomize(H_);
+    randomize(R_);
+    const LyapunovCase c = run(ControlMode::kCancel, draw());
+    EXPECT_LT(std::abs(c.dV + c.KD_term), 1e-8 * c.KD_term);
+  }
+}
+
+TEST_F(LyapunovTest, TorqueMeetsTheAffineSetAndPostureStaysInTheNullSpace) {
+  for (int n = 0; n < 20; ++n) {
+    randomize(H_);
+    randomize(R_);
+    TaskDraw t = draw();
+    const LyapunovCase with = run(ControlMode::kPartnerAware, t);
+    t.tau_0.setZero();
+    const LyapunovCase without = run(ControlMode::kPartnerAware, t);
+    // Delta tau_R equals minus the bracket (exact pseudo-inverse, full row rank)...
+    EXPECT_LT((with.Delta * with.tau_R + with.bracket).norm(), 1e-9 * with.bracket.norm());
+    // ...and a different tau_0 changes tau_R only inside the null space of Delta.
+    EXPECT_LT((with.Delta * (with.tau_R - without.tau_R)).norm(),
+              1e-9 * with.Delta.norm() * with.tau_R.norm());
+    EXPECT_GT((with.tau_R - without.tau_R).norm(), 1e-3);
+  }
+}
+
+}  // namespace

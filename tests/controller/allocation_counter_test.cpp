@@ -14,7 +14,7 @@ TEST(AllocationCounter, SeesNewAndMalloc) {
     pact::test::AllocationCounter counter;
     auto p = std::make_unique<int>(3);
     std::vector<double> v(100);
-    void* m = std::malloc(16);
+    void* volatile m = std::malloc(16);  // volatile: the pair may not be elided
     std::free(m);
     counted = counter.count();
     EXPECT_EQ(*p + static_cast<int>(v.size()), 103);

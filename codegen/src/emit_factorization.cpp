@@ -88,6 +88,21 @@ std::string emit_factorization_source(const EmitContext& c) {
   w.close();
   w.close();
   w.blank();
+  // x <- L^-T x alone: with D it gives Q M^-1 Q^T = (L^-T Q^T)^T D^-1 (L^-T Q^T). A frame
+  // Jacobian's column is non-zero only on the frame's chain, so DoFs whose entry is still zero
+  // are skipped.
+  w.open("void solve_lower_transpose(const Data& d, double* x)");
+  w.line("const MassMatrix& L = d.mass_factor;");
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int k = *it;
+    const auto anc = ancestors(parent, k);
+    if (anc.empty()) continue;
+    w.open("if (x[" + std::to_string(k) + "] != 0.0)");
+    for (int i : anc) w.line("x[", i, "] -= L(", k, ", ", i, ") * x[", k, "];");
+    w.close();
+  }
+  w.close();
+  w.blank();
   // The solve is unrolled over the ancestor pairs: it runs once per constraint column in a
   // tick, where the loop form costs five times as much.
   w.open("void solve_mass_matrix(const Data& d, double* x)");

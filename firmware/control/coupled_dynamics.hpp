@@ -4,15 +4,18 @@
 // terms of a robot task dchi = A tau_R + b_H + c.
 //
 // M is block diagonal, so everything goes through each agent's own sparse factorization of M_a
-// (the generated solve), never through a composite 58 x 58 matrix. G1 and G2 are applied in
+// (the generated solves), never through a composite 58 x 58 matrix. G1 and G2 are applied in
 // factored form in the tick (Gamma^-1 on a handful of vectors); explicit_gains() forms them for
 // tests and tools.
 #pragma once
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
+#include "control/constraint_factor.hpp"
 #include "control/contact_set.hpp"
 
 namespace pact::firmware {
@@ -39,9 +42,9 @@ class CoupledDynamics {
 
   // Gamma loses rank with redundant contacts or singular postures; for this robot seated on
   // both thighs it always does (two 6-D contacts on thighs hung from spherical hips leave the
-  // hip-to-hip internal force undetermined). It is factorized by a pivoted L D L^T, and pivots
-  // below kRankTolerance times the largest are dropped (their component of f* set to zero):
-  // a truncated pseudo-solve, exact on the determined part, finite on the rest, and with the
+  // hip-to-hip internal force undetermined). ConstraintFactor drops pivots below
+  // kRankTolerance times the largest diagonal entry (their component of f* set to zero): a
+  // truncated pseudo-solve, exact on the determined part, finite on the rest, and with the
   // same Q^T f* as any other solution. Tikhonov regularization (Gamma + lambda I) was tried and
   // rejected: a lambda small enough not to bias the determined part (1e-8 of the largest
   // diagonal entry) blows the undetermined part up to r/lambda when the state is not exactly on
@@ -61,32 +64,17 @@ class CoupledDynamics {
     dQV_.setZero(rows);
     for (int i = 0; i < contacts.count(); ++i) fill_rows(contacts[i], 6 * i, dH, dR);
 
-    // X_a = M_a^-1 Q_a^T, one sparse solve per column of the contacts that involve agent a.
-    XH_.setZero(kNvH, rows);
-    XR_.setZero(kNvR, rows);
-    for (int i = 0; i < contacts.count(); ++i) {
-      for (int k = 6 * i; k < 6 * i + 6; ++k) {
-        if (contacts[i].involves_partner()) {
-          XH_.col(k) = QH_.row(k).transpose();
-          ModelH::solve_mass_matrix(dH, XH_.col(k).data());
-        }
-        if (contacts[i].involves_robot()) {
-          XR_.col(k) = QR_.row(k).transpose();
-          ModelR::solve_mass_matrix(dR, XR_.col(k).data());
-        }
-      }
-    }
-    // Gamma = Q_H X_H + Q_R X_R, block by block where both contacts touch the agent.
+    // Gamma_a = Q_a M_a^-1 Q_a^T = Z_a^T D_a^-1 Z_a with Z_a = L_a^-T Q_a^T (M_a = L^T D L).
+    // Z keeps the sparsity of the Jacobians (a frame's chain and the base), so each 6 x 6 block
+    // of Gamma sums only over the DoFs two contacts share.
+    half_solve<ModelH>(dH, QH_, ZH_, maskH_, [](const Contact& c) { return c.involves_partner(); });
+    half_solve<ModelR>(dR, QR_, ZR_, maskR_, [](const Contact& c) { return c.involves_robot(); });
     Gamma_.setZero(rows, rows);
     for (int i = 0; i < contacts.count(); ++i) {
       for (int j = i; j < contacts.count(); ++j) {
         Eigen::Matrix<double, 6, 6> block = Eigen::Matrix<double, 6, 6>::Zero();
-        if (contacts[i].involves_partner() && contacts[j].involves_partner()) {
-          block.noalias() += QH_.template middleRows<6>(6 * i) * XH_.template middleCols<6>(6 * j);
-        }
-        if (contacts[i].involves_robot() && contacts[j].involves_robot()) {
-          block.noalias() += QR_.template middleRows<6>(6 * i) * XR_.template middleCols<6>(6 * j);
-        }
+        add_block<kNvH>(ZH_, dH.mass_factor_inv_diagonal, maskH_[i] & maskH_[j], i, j, block);
+        add_block<kNvR>(ZR_, dR.mass_factor_inv_diagonal, maskR_[i] & maskR_[j], i, j, block);
         Gamma_.template block<6, 6>(6 * i, 6 * j) = block;
         Gamma_.template block<6, 6>(6 * j, 6 * i) = block.transpose();
       }
@@ -106,42 +94,75 @@ class CoupledDynamics {
   // f* = G1 tau_H + G2 tau_R + G3: one wrench per contact, [force; torque about the contact
   // point], world axes; for mutual contacts the wrench R applies on H.
   void contact_wrenches(const JointsH& tau_H, const JointsR& tau_R, RowsVector& f) const noexcept {
-    f = -(XH_.template bottomRows<kNH>().transpose() * tau_H +
-          XR_.template bottomRows<kNR>().transpose() * tau_R);
+    f = -(QH_ * inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H) +
+          QR_ * inverse_mass_times_joint_torque<ModelR>(*dR_, tau_R));
     solve_gamma(f);
     f += G3_;
   }
 
-  // G1 = -Gamma^-1 Q_H M_H^-1 B_H and G2 = -Gamma^-1 Q_R M_R^-1 B_R, explicitly (46 solves with
-  // Gamma: not for the tick).
+  // G1 = -Gamma^-1 Q_H M_H^-1 B_H and G2 = -Gamma^-1 Q_R M_R^-1 B_R, explicitly: one mass
+  // matrix solve per joint and 46 Gamma solves, so for tests and tools, not for the tick.
   void explicit_gains(RowsBy<kNH>& G1, RowsBy<kNR>& G2) const noexcept {
-    G1 = -XH_.template bottomRows<kNH>().transpose();
-    G2 = -XR_.template bottomRows<kNR>().transpose();
-    for (int j = 0; j < kNH; ++j) solve_gamma_column(G1.col(j));
-    for (int j = 0; j < kNR; ++j) solve_gamma_column(G2.col(j));
+    G1.resize(rows(), kNH);
+    G2.resize(rows(), kNR);
+    for (int j = 0; j < kNH; ++j) {
+      Eigen::Matrix<double, kNvH, 1> x = Eigen::Matrix<double, kNvH, 1>::Unit(6 + j);
+      ModelH::solve_mass_matrix(*dH_, x.data());
+      G1.col(j) = -(QH_ * x);
+    }
+    for (int j = 0; j < kNR; ++j) {
+      DofsR x = DofsR::Unit(6 + j);
+      ModelR::solve_mass_matrix(*dR_, x.data());
+      G2.col(j) = -(QR_ * x);
+    }
+    solve_gamma(G1);
+    solve_gamma(G2);
   }
 
   // For a robot task chi = J nu_R with bias dJ nu_R: dchi = A tau_R + b_H + c, with
   // A = J M_R^-1 (B_R + Q_R^T G2), b_H = J M_R^-1 Q_R^T G1 tau_H,
-  // c = J M_R^-1 (Q_R^T G3 - h_R) + dJ nu_R (design note, section 4).
+  // c = J M_R^-1 (Q_R^T G3 - h_R) + dJ nu_R (design note, section 4). With S = T Gamma^-1 and
+  // T = J M_R^-1 Q_R^T: A = [M_R^-1 (J^T - Q_R^T S^T)]_joints^T, b_H = -S Q_H M_H^-1 B_H tau_H.
   template <int P>
   void robot_task(const Eigen::Matrix<double, P, kNvR>& J, const Eigen::Matrix<double, P, 1>& dJ_nu,
                   const JointsH& tau_H, Eigen::Matrix<double, P, kNR>& A,
                   Eigen::Matrix<double, P, 1>& b_H, Eigen::Matrix<double, P, 1>& c) const noexcept {
     Eigen::Matrix<double, kNvR, P> K = J.transpose();  // M_R^-1 J^T
     for (int k = 0; k < P; ++k) ModelR::solve_mass_matrix(*dR_, K.col(k).data());
-    const int rows = contacts_.rows();
-    Eigen::Matrix<double, Eigen::Dynamic, P, 0, kMaxRows, P> S(rows, P);  // Gamma^-1 Q_R K
-    S.noalias() = QR_ * K;
-    const ByRows<P> T = S.transpose();  // J M_R^-1 Q_R^T
-    for (int k = 0; k < P; ++k) solve_gamma_column(S.col(k));
-    A = K.template bottomRows<kNR>().transpose();
-    A.noalias() -= S.transpose() * XR_.template bottomRows<kNR>().transpose();
-    const RowsVector partner_push = XH_.template bottomRows<kNH>().transpose() * tau_H;
-    b_H.noalias() = -S.transpose() * partner_push;
+    robot_task_given(J, K, dJ_nu, tau_H, A, b_H, c);
+  }
+
+  // The same with K = M_R^-1 J^T given. For the centroidal momentum K is known in closed form:
+  // J_cmm = X_G M[0:6, :] (the base rows of M moved to the CoM), so M^-1 J_cmm^T = [X_G^T; 0].
+  template <int P>
+  void robot_task_given(const Eigen::Matrix<double, P, kNvR>& J,
+                        const Eigen::Matrix<double, kNvR, P>& K,
+                        const Eigen::Matrix<double, P, 1>& dJ_nu, const JointsH& tau_H,
+                        Eigen::Matrix<double, P, kNR>& A, Eigen::Matrix<double, P, 1>& b_H,
+                        Eigen::Matrix<double, P, 1>& c) const noexcept {
+    Eigen::Matrix<double, Eigen::Dynamic, P, 0, kMaxRows, P> St(rows(), P);  // (T Gamma^-1)^T
+    St.noalias() = QR_ * K;                                                  // T^T
     c = dJ_nu;
-    c.noalias() += T * G3_;
+    c.noalias() += St.transpose() * G3_;
     c.noalias() -= J * uR_;
+    solve_gamma(St);
+    Eigen::Matrix<double, kNvR, P> Y;  // M^-1 (J^T - Q_R^T S^T) = K - M^-1 Q_R^T S^T
+    Y.noalias() = QR_.transpose() * St;
+    for (int k = 0; k < P; ++k) ModelR::solve_mass_matrix(*dR_, Y.col(k).data());
+    A = (K.template bottomRows<kNR>() - Y.template bottomRows<kNR>()).transpose();
+    b_H.noalias() = -St.transpose() * (QH_ * inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H));
+  }
+
+  // M_R^-1 J_cmm^T in closed form (see robot_task_given).
+  static Eigen::Matrix<double, kNvR, 6> inverse_mass_times_cmm_transpose(
+      const typename ModelR::Data& dR) noexcept {
+    const Eigen::Vector3d g = dR.com_position_m - dR.body_position_m[0];
+    Eigen::Matrix<double, kNvR, 6> K = Eigen::Matrix<double, kNvR, 6>::Zero();
+    K.template block<3, 3>(0, 0).setIdentity();
+    K.template block<3, 3>(3, 3).setIdentity();
+    // X_G = [1, 0; -g^, 1], so X_G^T = [1, g^; 0, 1].
+    K.template block<3, 3>(0, 3) << 0.0, -g.z(), g.y(), g.z(), 0.0, -g.x(), -g.y(), g.x(), 0.0;
+    return K;
   }
 
   const RowsBy<kNvH>& QH() const noexcept { return QH_; }
@@ -153,23 +174,54 @@ class CoupledDynamics {
   int dropped_pivots() const noexcept { return dropped_pivots_; }
   int rows() const noexcept { return contacts_.rows(); }
 
-  // x <- Gamma^-1 x (the truncated pseudo-solve when rank-deficient).
-  void solve_gamma(RowsVector& x) const noexcept {
-    if (x.size() == 0) return;
-    x = ldlt_.transpositionsP() * x;
-    ldlt_.matrixL().solveInPlace(x);
-    const auto D = ldlt_.vectorD();
-    for (int i = 0; i < x.size(); ++i) x(i) = std::abs(D(i)) > pivot_floor_ ? x(i) / D(i) : 0.0;
-    ldlt_.matrixU().solveInPlace(x);
-    x = ldlt_.transpositionsP().transpose() * x;
+  // x <- Gamma^-1 x for a vector or a matrix of right-hand sides (the truncated pseudo-solve
+  // when rank-deficient).
+  template <typename Derived>
+  void solve_gamma(Eigen::MatrixBase<Derived>& x) const noexcept {
+    if (x.rows() > 0) factor_.solve_in_place(x);
   }
 
  private:
-  template <typename Column>
-  void solve_gamma_column(Column&& x) const noexcept {
-    RowsVector v = x;
-    solve_gamma(v);
-    x = v;
+  using Mask = std::uint64_t;  // one bit per DoF of an agent
+  static_assert(kNvH <= 64 && kNvR <= 64, "support masks hold 64 DoFs");
+
+  template <typename Model, typename Q, typename Z, typename Involves>
+  void half_solve(const typename Model::Data& d, const Q& Qa, Z& Za,
+                  std::array<Mask, kMaxContacts>& mask, Involves involves) noexcept {
+    constexpr int kNv = Model::kNumDofs;
+    Za.setZero(kNv, Qa.rows());
+    for (int i = 0; i < contacts_.count(); ++i) {
+      mask[i] = 0;
+      if (!involves(contacts_[i])) continue;
+      for (int k = 6 * i; k < 6 * i + 6; ++k) {
+        Za.col(k) = Qa.row(k).transpose();
+        Model::solve_lower_transpose(d, Za.col(k).data());
+        for (int r = 0; r < kNv; ++r) mask[i] |= Za(r, k) != 0.0 ? Mask{1} << r : Mask{0};
+      }
+    }
+  }
+
+  // block += Z_i^T D^-1 Z_j over the DoFs in `common`.
+  template <int kNv, typename Z, typename Dinv>
+  static void add_block(const Z& Za, const Dinv& dinv, Mask common, int i, int j,
+                        Eigen::Matrix<double, 6, 6>& block) noexcept {
+    for (int r = 0; common != 0; ++r, common >>= 1) {
+      if ((common & 1u) == 0) continue;
+      const Eigen::Matrix<double, 6, 1> zi = Za.row(r).template segment<6>(6 * i).transpose();
+      const Eigen::Matrix<double, 1, 6> zj = dinv(r) * Za.row(r).template segment<6>(6 * j);
+      block.noalias() += zi * zj;
+    }
+  }
+
+  // M^-1 B tau for joint torques tau.
+  template <typename Model, typename Tau>
+  static Eigen::Matrix<double, Model::kNumDofs, 1> inverse_mass_times_joint_torque(
+      const typename Model::Data& d, const Tau& tau) noexcept {
+    Eigen::Matrix<double, Model::kNumDofs, 1> x;
+    x.template head<6>().setZero();
+    x.template tail<Model::kNumJoints>() = tau;
+    Model::solve_mass_matrix(d, x.data());
+    return x;
   }
 
   // Rows of one contact: environment [J_c], mutual [J_H,point, -J_R,c]; and dQ V likewise.
@@ -206,12 +258,8 @@ class CoupledDynamics {
   }
 
   void factorize() noexcept {
-    dropped_pivots_ = 0;
-    if (Gamma_.rows() == 0) return;
-    ldlt_.compute(Gamma_);
-    const auto D = ldlt_.vectorD();
-    pivot_floor_ = kRankTolerance * D.cwiseAbs().maxCoeff();
-    for (int i = 0; i < D.size(); ++i) dropped_pivots_ += std::abs(D(i)) > pivot_floor_ ? 0 : 1;
+    factor_.compute(Gamma_, kRankTolerance);
+    dropped_pivots_ = factor_.dropped_pivots();
   }
 
   ContactSet contacts_;
@@ -220,11 +268,11 @@ class CoupledDynamics {
   RowsBy<kNvH> QH_;
   RowsBy<kNvR> QR_;
   RowsVector dQV_;
-  Eigen::Matrix<double, kNvH, Eigen::Dynamic, 0, kNvH, kMaxRows> XH_;  // M_H^-1 Q_H^T
-  Eigen::Matrix<double, kNvR, Eigen::Dynamic, 0, kNvR, kMaxRows> XR_;  // M_R^-1 Q_R^T
+  Eigen::Matrix<double, kNvH, Eigen::Dynamic, 0, kNvH, kMaxRows> ZH_;  // L_H^-T Q_H^T
+  Eigen::Matrix<double, kNvR, Eigen::Dynamic, 0, kNvR, kMaxRows> ZR_;  // L_R^-T Q_R^T
+  std::array<Mask, kMaxContacts> maskH_{}, maskR_{};  // DoFs where each contact's Z is not zero
   RowsMatrix Gamma_;
-  Eigen::LDLT<RowsMatrix> ldlt_;
-  double pivot_floor_ = 0.0;
+  ConstraintFactor<kMaxRows> factor_;
   Eigen::Matrix<double, kNvH, 1> uH_;  // M_H^-1 h_H
   DofsR uR_;                           // M_R^-1 (h_R - known force)
   RowsVector G3_;

@@ -128,7 +128,10 @@ class SitToStandController {
     }
     Eigen::Matrix<double, 6, kNR> A;
     Vector6 b_H, c;
-    coupled_.robot_task(dR_.centroidal_matrix, dR_.centroidal_bias, tau_H, A, b_H, c);
+    coupled_.robot_task_given(
+        dR_.centroidal_matrix,
+        CoupledDynamics<ModelH, ModelR>::inverse_mass_times_cmm_transpose(dR_), dR_.centroidal_bias,
+        tau_H, A, b_H, c);
 
     // Postural torque for the null space: PD toward the state's posture plus gravity.
     JointsR tau_0;
@@ -182,9 +185,27 @@ class SitToStandController {
       faults_ |= kFaultEstimator;
       return false;
     }
-    ModelR::update_all(robot_estimator_.configuration(), robot_estimator_.velocity(), dR_);
-    ModelH::update_all(partner_estimator_.configuration(), partner_estimator_.velocity(), dH_);
+    // The estimators leave forward kinematics and frame Jacobians at the estimate in the Data;
+    // the rest is what this tick uses of each agent (the partner needs no centroidal terms).
+    ModelR::forward_velocities(robot_estimator_.velocity(), dR_);
+    ModelH::forward_velocities(partner_estimator_.velocity(), dH_);
+    dynamics_of<ModelR>(dR_);
+    dynamics_of<ModelH>(dH_);
+    ModelR::gravity_forces(dR_);
+    ModelR::center_of_mass(dR_);
+    ModelR::centroidal_matrix(dR_);
+    ModelR::centroidal_bias(dR_);
+    ModelR::centroidal_momentum(dR_);
     return true;
+  }
+
+  template <typename Model>
+  static void dynamics_of(typename Model::Data& d) noexcept {
+    Model::frame_biases(d);
+    Model::spatial_inertias(d);
+    Model::mass_matrix(d);
+    Model::factorize_mass_matrix(d);
+    Model::bias_forces(d);
   }
 
   // World-frame force of a wrench sample measured in the contact frame `frame` of R.

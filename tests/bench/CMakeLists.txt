@@ -5,3 +5,8 @@ target_compile_definitions(bench_model PRIVATE
   PACT_BENCH_URDF="${PROJECT_SOURCE_DIR}/codegen/robots/pact_icub/pact_icub.urdf")
 target_link_libraries(bench_model PRIVATE pact_model_pact_icub pact_reference benchmark::benchmark
   pact_warnings)
+
+find_package(Threads REQUIRED)
+add_executable(bench_tick tick_bench.cpp)
+target_link_libraries(bench_tick PRIVATE pact_firmware benchmark::benchmark Threads::Threads
+  pact_warnings)

@@ -299,6 +299,11 @@ TEST_F(GeneratedModel, SparseFactorizationSolvesTheMassMatrix) {
     model::solve_mass_matrix(d, x.data());
     EXPECT_LT(relative_error(d.mass_matrix * x, b), 1e-12);
     EXPECT_LT(relative_error(x, d.mass_matrix.llt().solve(b).eval()), 1e-9);
+    // The half solve: b^T M^-1 b = z^T D^-1 z with z = L^-T b.
+    DofVector z = b;
+    model::solve_lower_transpose(d, z.data());
+    const double quadratic = z.dot(d.mass_factor_inv_diagonal.cwiseProduct(z));
+    EXPECT_NEAR(quadratic, b.dot(x), 1e-10 * std::abs(b.dot(x)));
   }
 }
 

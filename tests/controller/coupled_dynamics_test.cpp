@@ -187,6 +187,10 @@ TEST_F(CoupledDynamicsTest, RedundantContactsAreDetectedAndSolvedFinitely) {
 
 TEST_F(CoupledDynamicsTest, CentroidalMomentumIgnoresJointTorquesAlone) {
   randomize(R_);
+  // M^-1 J_cmm^T in closed form equals the solve.
+  Eigen::Matrix<double, kNv, 6> K = R_.d.centroidal_matrix.transpose();
+  for (int k = 0; k < 6; ++k) Model::solve_mass_matrix(R_.d, K.col(k).data());
+  EXPECT_LT((K - Coupled::inverse_mass_times_cmm_transpose(R_.d)).norm(), 1e-10 * K.norm());
   for (int j = 0; j < kN; ++j) {
     Dofs x = Dofs::Zero();
     x(6 + j) = 1.0;

@@ -20,6 +20,8 @@ void mass_matrix(Data& d);                              // [spatial_inertias]
 void factorize_mass_matrix(Data& d);                    // [mass_matrix]
 // x <- M^-1 x for kNumDofs contiguous doubles (a vector or a matrix column).
 void solve_mass_matrix(const Data& d, double* x);       // [factorize_mass_matrix]
+// x <- L^-T x: half of the solve (M^-1 = L^-1 D^-1 L^-T); skips zero entries.
+void solve_lower_transpose(const Data& d, double* x);   // [factorize_mass_matrix]
 void bias_forces(Data& d);               // [forward_velocities, spatial_inertias]
 void gravity_forces(Data& d);            // [spatial_inertias]
 // tau <- M(q) dnu + h(q, nu): recursive Newton-Euler.
@@ -62,6 +64,7 @@ struct Model {
   static void centroidal_bias(Data& d) { pact::model::pact_icub::centroidal_bias(d); }
   static void centroidal_momentum(Data& d) { pact::model::pact_icub::centroidal_momentum(d); }
   static void solve_mass_matrix(const Data& d, double* x) { pact::model::pact_icub::solve_mass_matrix(d, x); }
+  static void solve_lower_transpose(const Data& d, double* x) { pact::model::pact_icub::solve_lower_transpose(d, x); }
   static void inverse_dynamics(const DofVector& dnu, Data& d, DofVector& tau) { pact::model::pact_icub::inverse_dynamics(dnu, d, tau); }
   static void update_all(const Configuration& q, const DofVector& nu, Data& d) { pact::model::pact_icub::update_all(q, nu, d); }
 };

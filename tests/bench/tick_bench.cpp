@@ -1,0 +1,218 @@
+// The full controller tick for two 23-joint agents with 6 active 6-D contacts (36 constraint
+// rows), against the same computation done naively with dense Eigen on the composite system
+// (58 x 58 LDLT, explicit G1 G2 G3, a dense pseudo-inverse and null-space projector) in the
+// same process. Also the controller's static memory and the stack one tick uses.
+//   tools/pact bench
+#include <benchmark/benchmark.h>
+#include <pthread.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/sit_to_stand_controller.hpp"
+#include "pact_icub_algorithms.hpp"
+
+namespace {
+
+using Model = pact::model::pact_icub::Model;
+using J = Model::Joint;
+using Controller = pact::firmware::SitToStandController<Model, Model>;
+constexpr int kN = Model::kNumJoints, kNv = Model::kNumDofs;
+
+Controller::Sensors seated_frame(double t_s) {
+  Controller::Sensors s;
+  s.time_s = t_s;
+  for (auto* a : {&s.robot, &s.partner}) {
+    for (auto& j : a->joints) j = {0.0, 0.0, 0.0, 0, true};
+    for (auto& w : a->wrenches) w.valid = true;
+  }
+  auto set = [](auto& a, J j, double v) { a.joints[static_cast<int>(j)].position_rad = v; };
+  for (auto [hp, kn, ap] : {std::array<J, 3>{J::l_hip_pitch, J::l_knee, J::l_ankle_pitch},
+                            std::array<J, 3>{J::r_hip_pitch, J::r_knee, J::r_ankle_pitch}}) {
+    set(s.robot, hp, 1.54);
+    set(s.robot, kn, -1.74);
+    set(s.robot, ap, -0.28);
+  }
+  for (auto* a : {&s.robot, &s.partner}) {
+    for (auto [sp, el] : {std::array<J, 2>{J::l_shoulder_pitch, J::l_elbow},
+                          std::array<J, 2>{J::r_shoulder_pitch, J::r_elbow}}) {
+      set(*a, sp, -1.3);
+      set(*a, el, 0.5);
+    }
+  }
+  for (int j = 0; j < kN; ++j) {
+    s.robot.joints[j].velocity_rad_s = 0.05 * std::sin(j);
+    s.partner.joints[j].velocity_rad_s = 0.05 * std::cos(j);
+    s.partner.joints[j].torque_Nm = 2.0 * std::sin(3.0 * j);
+  }
+  return s;
+}
+
+struct Fixture {
+  Fixture() : controller(std::make_unique<Controller>(pact::firmware::ControllerConfig{})) {
+    sensors = seated_frame(0.0);
+    controller->init(sensors);
+  }
+  std::unique_ptr<Controller> controller;
+  Controller::Sensors sensors;
+  Controller::Commands commands;
+  pact::firmware::TickStatus status;
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+// The naive chain on the same inputs: per-agent kinematics and dynamics as in the tick, then
+// everything on the dense composite system.
+void naive_tick(Fixture& f) {
+  Controller& c = *f.controller;
+  const auto& dH = c.partner_data();
+  const auto& dR = c.robot_data();
+  const auto& cd = c.coupled();
+  const int rows = cd.rows();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(2 * kNv, 2 * kNv);
+  M.topLeftCorner(kNv, kNv) = dH.mass_matrix;
+  M.bottomRightCorner(kNv, kNv) = dR.mass_matrix;
+  Eigen::MatrixXd Q(rows, 2 * kNv);
+  Q << cd.QH(), cd.QR();
+  Eigen::VectorXd h(2 * kNv);
+  h << dH.bias_forces, dR.bias_forces;
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(2 * kNv, 2 * kN);
+  B.block(6, 0, kN, kN).setIdentity();
+  B.block(kNv + 6, kN, kN, kN).setIdentity();
+  const Eigen::LDLT<Eigen::MatrixXd> Mf(M);
+  const Eigen::MatrixXd MinvQt = Mf.solve(Q.transpose());
+  const Eigen::MatrixXd Gamma = Q * MinvQt;
+  const Eigen::LDLT<Eigen::MatrixXd> Gf(Gamma);
+  const Eigen::MatrixXd G12 = -Gf.solve(MinvQt.transpose() * B);
+  const Eigen::VectorXd G3 = Gf.solve(MinvQt.transpose() * h - cd.dQV());
+  Eigen::MatrixXd Jchi = Eigen::MatrixXd::Zero(6, 2 * kNv);
+  Jchi.rightCols(kNv) = dR.centroidal_matrix;
+  const Eigen::MatrixXd MinvJt = Mf.solve(Jchi.transpose());
+  Eigen::VectorXd tau_H(kN);
+  for (int j = 0; j < kN; ++j) tau_H(j) = f.sensors.partner.joints[j].torque_Nm;
+  const Eigen::MatrixXd A =
+      MinvJt.transpose() * (B.rightCols(kN) + Q.transpose() * G12.rightCols(kN));
+  const Eigen::VectorXd bH = MinvJt.transpose() * Q.transpose() * G12.leftCols(kN) * tau_H;
+  const Eigen::VectorXd cc = MinvJt.transpose() * (Q.transpose() * G3 - h) + dR.centroidal_bias;
+  const Eigen::MatrixXd Delta = A;  // K_d = identity
+  const Eigen::MatrixXd pinv =
+      Delta.transpose() *
+      (Delta * Delta.transpose() + 0.07 * 0.07 * Eigen::MatrixXd::Identity(6, 6)).inverse();
+  const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(kN, kN) - pinv * Delta;
+  const Eigen::VectorXd tau = -pinv * (cc + bH) + N * Eigen::VectorXd::Ones(kN);
+  benchmark::DoNotOptimize(tau.data());
+}
+
+// Per-iteration times for the percentiles Google Benchmark does not give.
+void report_percentiles(benchmark::State& state, std::vector<double>& ns) {
+  std::sort(ns.begin(), ns.end());
+  auto at = [&](double q) { return ns[static_cast<std::size_t>(q * (ns.size() - 1))]; };
+  state.counters["p50_us"] = at(0.5) / 1000.0;
+  state.counters["p99.9_us"] = at(0.999) / 1000.0;
+  state.counters["max_us"] = ns.back() / 1000.0;
+}
+
+template <typename F>
+void timed(benchmark::State& state, F&& body) {
+  std::vector<double> ns;
+  ns.reserve(1 << 20);
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    body();
+    const auto t1 = std::chrono::steady_clock::now();
+    if (ns.size() < ns.capacity())
+      ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+  }
+  report_percentiles(state, ns);
+}
+
+void controller_tick(benchmark::State& state) {
+  Fixture& f = fixture();
+  timed(state, [&] {
+    f.sensors.time_s += 0.001;
+    f.controller->tick(f.sensors, f.commands, f.status);
+  });
+  if (f.status.faults != 0) state.SkipWithError("controller faulted");
+}
+BENCHMARK(controller_tick)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(1.0);
+
+void naive_dense(benchmark::State& state) {
+  Fixture& f = fixture();
+  timed(state, [&] {
+    f.sensors.time_s += 0.001;
+    f.controller->tick(f.sensors, f.commands, f.status);  // the same per-agent dynamics
+    naive_tick(f);
+  });
+}
+BENCHMARK(naive_dense)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(1.0);
+
+// Stack of one tick: run it on a thread whose own stack is painted, then find the deepest
+// byte it overwrote.
+std::size_t measure_tick_stack_bytes() {
+  constexpr std::size_t kStack = 1 << 20;
+  constexpr unsigned char kPaint = 0xA5;
+  std::vector<unsigned char> stack(kStack, kPaint);
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstack(&attr, stack.data(), kStack);
+  pthread_t thread;
+  auto run = [](void*) -> void* {
+    Fixture& f = fixture();
+    f.sensors.time_s += 0.001;
+    f.controller->tick(f.sensors, f.commands, f.status);
+    return nullptr;
+  };
+  pthread_create(&thread, &attr, run, nullptr);
+  pthread_join(thread, nullptr);
+  pthread_attr_destroy(&attr);
+  std::size_t untouched = 0;
+  while (untouched < kStack && stack[untouched] == kPaint) ++untouched;
+  return kStack - untouched;  // includes the thread start-up frames (a few hundred bytes)
+}
+
+class MedianReporter : public benchmark::ConsoleReporter {
+ public:
+  MedianReporter() : ConsoleReporter(OO_Tabular) {}
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
+        median_ns[r.run_name.function_name] = r.GetAdjustedRealTime();
+        const auto p = r.counters.find("p99.9_us");
+        if (p != r.counters.end()) p999_us[r.run_name.function_name] = p->second;
+      }
+    }
+  }
+  std::map<std::string, double> median_ns, p999_us;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  MedianReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const double tick = reporter.median_ns["controller_tick"];
+  const double naive = reporter.median_ns["naive_dense"];
+  std::printf("\nfull tick (two agents, 6 contacts, 36 rows): %.2f us median, %.2f us p99.9\n",
+              tick / 1000.0, reporter.p999_us["controller_tick"]);
+  std::printf("naive dense composite:                      %.2f us median, %.2f us p99.9\n",
+              naive / 1000.0, reporter.p999_us["naive_dense"]);
+  if (tick > 0) std::printf("speed-up over naive: %.2fx\n", naive / tick);
+  std::printf("controller static memory: %zu bytes (sizeof the controller object)\n",
+              sizeof(Controller));
+  std::printf("stack used by one tick: %zu bytes (painted thread stack)\n",
+              measure_tick_stack_bytes());
+  benchmark::Shutdown();
+  return 0;
+}

@@ -103,6 +103,46 @@ std::string emit_factorization_source(const EmitContext& c) {
   }
   w.close();
   w.blank();
+  // The same for six right-hand sides at once (one 6-D contact), stored row-major: each step
+  // is a six-wide update, which the compiler vectorizes.
+  w.open("void solve_lower_transpose6(const Data& d, double* x)");
+  w.line("const MassMatrix& L = d.mass_factor;");
+  w.line("auto axpy = [x](int to, double l, int from) {");
+  w.line("  for (int c = 0; c < 6; ++c) x[6 * to + c] -= l * x[6 * from + c];");
+  w.line("};");
+  w.line("auto nonzero = [x](int k) {");
+  w.line("  const double* r = x + 6 * k;");
+  w.line("  return r[0] != 0.0 || r[1] != 0.0 || r[2] != 0.0 || r[3] != 0.0 || r[4] != 0.0 ||");
+  w.line("         r[5] != 0.0;");
+  w.line("};");
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int k = *it;
+    const auto anc = ancestors(parent, k);
+    if (anc.empty()) continue;
+    w.open("if (nonzero(" + std::to_string(k) + "))");
+    for (int i : anc) w.line("axpy(", i, ", L(", k, ", ", i, "), ", k, ");");
+    w.close();
+  }
+  w.close();
+  w.blank();
+  // M^-1 on six right-hand sides at once, row-major kNumDofs x 6.
+  w.open("void solve_mass_matrix6(const Data& d, double* x)");
+  w.line("const MassMatrix& L = d.mass_factor;");
+  w.line("auto axpy = [x](int to, double l, int from) {");
+  w.line("  for (int c = 0; c < 6; ++c) x[6 * to + c] -= l * x[6 * from + c];");
+  w.line("};");
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int k = *it;
+    for (int i : ancestors(parent, k)) w.line("axpy(", i, ", L(", k, ", ", i, "), ", k, ");");
+  }
+  w.open("for (int k = 0; k < kNumDofs; ++k)");
+  w.line("for (int c = 0; c < 6; ++c) x[6 * k + c] *= d.mass_factor_inv_diagonal(k);");
+  w.close();
+  for (int k : order) {
+    for (int i : ancestors(parent, k)) w.line("axpy(", k, ", L(", k, ", ", i, "), ", i, ");");
+  }
+  w.close();
+  w.blank();
   // The solve is unrolled over the ancestor pairs: it runs once per constraint column in a
   // tick, where the loop form costs five times as much.
   w.open("void solve_mass_matrix(const Data& d, double* x)");

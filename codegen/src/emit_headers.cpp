@@ -284,6 +284,10 @@ std::string emit_algorithms_header(const EmitContext& c) {
   w.line("void solve_mass_matrix(const Data& d, double* x);       // [factorize_mass_matrix]");
   w.line("// x <- L^-T x: half of the solve (M^-1 = L^-1 D^-1 L^-T); skips zero entries.");
   w.line("void solve_lower_transpose(const Data& d, double* x);   // [factorize_mass_matrix]");
+  w.line("// M^-1 x for kNumDofs x 6 doubles, row-major: six right-hand sides at once.");
+  w.line("void solve_mass_matrix6(const Data& d, double* x);      // [factorize_mass_matrix]");
+  w.line("// The same for kNumDofs x 6 doubles, row-major (the six columns of one 6-D contact).");
+  w.line("void solve_lower_transpose6(const Data& d, double* x);  // [factorize_mass_matrix]");
   w.line("void bias_forces(Data& d);               // [forward_velocities, spatial_inertias]");
   w.line("void gravity_forces(Data& d);            // [spatial_inertias]");
   w.line("// tau <- M(q) dnu + h(q, nu): recursive Newton-Euler.");
@@ -325,6 +329,10 @@ std::string emit_algorithms_header(const EmitContext& c) {
          "::solve_mass_matrix(d, x); }");
   w.line("static void solve_lower_transpose(const Data& d, double* x) { ", c.ns(),
          "::solve_lower_transpose(d, x); }");
+  w.line("static void solve_mass_matrix6(const Data& d, double* x) { ", c.ns(),
+         "::solve_mass_matrix6(d, x); }");
+  w.line("static void solve_lower_transpose6(const Data& d, double* x) { ", c.ns(),
+         "::solve_lower_transpose6(d, x); }");
   w.line("static void inverse_dynamics(const DofVector& dnu, Data& d, DofVector& tau) { ", c.ns(),
          "::inverse_dynamics(dnu, d, tau); }");
   w.line("static void update_all(const Configuration& q, const DofVector& nu, Data& d) { ", c.ns(),

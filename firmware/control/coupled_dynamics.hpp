@@ -141,14 +141,24 @@ class CoupledDynamics {
                         Eigen::Matrix<double, P, kNR>& A, Eigen::Matrix<double, P, 1>& b_H,
                         Eigen::Matrix<double, P, 1>& c) const noexcept {
     Eigen::Matrix<double, Eigen::Dynamic, P, 0, kMaxRows, P> St(rows(), P);  // (T Gamma^-1)^T
-    St.noalias() = QR_ * K;                                                  // T^T
+    // Small products: lazyProduct keeps Eigen from packing them for its blocked GEMM.
+    St.noalias() = QR_.lazyProduct(K);  // T^T
     c = dJ_nu;
     c.noalias() += St.transpose() * G3_;
     c.noalias() -= J * uR_;
     solve_gamma(St);
-    Eigen::Matrix<double, kNvR, P> Y;  // M^-1 (J^T - Q_R^T S^T) = K - M^-1 Q_R^T S^T
-    Y.noalias() = QR_.transpose() * St;
-    for (int k = 0; k < P; ++k) ModelR::solve_mass_matrix(*dR_, Y.col(k).data());
+    // M^-1 (J^T - Q_R^T S^T) = K - M^-1 Q_R^T S^T
+    Eigen::Matrix<double, kNvR, P, P == 1 ? Eigen::ColMajor : Eigen::RowMajor> Y;
+    Y.noalias() = QR_.transpose().lazyProduct(St);
+    if constexpr (P == 6) {
+      ModelR::solve_mass_matrix6(*dR_, Y.data());
+    } else {
+      for (int k = 0; k < P; ++k) {
+        DofsR y = Y.col(k);
+        ModelR::solve_mass_matrix(*dR_, y.data());
+        Y.col(k) = y;
+      }
+    }
     A = (K.template bottomRows<kNR>() - Y.template bottomRows<kNR>()).transpose();
     b_H.noalias() = -St.transpose() * (QH_ * inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H));
   }
@@ -193,10 +203,13 @@ class CoupledDynamics {
     for (int i = 0; i < contacts_.count(); ++i) {
       mask[i] = 0;
       if (!involves(contacts_[i])) continue;
-      for (int k = 6 * i; k < 6 * i + 6; ++k) {
-        Za.col(k) = Qa.row(k).transpose();
-        Model::solve_lower_transpose(d, Za.col(k).data());
-        for (int r = 0; r < kNv; ++r) mask[i] |= Za(r, k) != 0.0 ? Mask{1} << r : Mask{0};
+      // The contact's six columns of Q_a^T, row-major, solved together.
+      Eigen::Matrix<double, kNv, 6, Eigen::RowMajor> block =
+          Qa.template middleRows<6>(6 * i).transpose();
+      Model::solve_lower_transpose6(d, block.data());
+      Za.template middleCols<6>(6 * i) = block;
+      for (int r = 0; r < kNv; ++r) {
+        mask[i] |= block.row(r).isZero(0.0) ? Mask{0} : Mask{1} << r;
       }
     }
   }

@@ -49,7 +49,7 @@ class PartnerAwareLaw {
                const TaskVector& c, const TaskVector& chi_err, const TaskVector& dchi_d,
                const TaskVector& integral, const JointVector& tau_0, JointVector& tau,
                LawTerms<P>& terms) noexcept {
-    Delta_.noalias() = g.K_d * A;
+    Delta_.noalias() = g.K_d.lazyProduct(A);
     TaskVector Lambda = g.K_p * integral;
     Lambda.noalias() += g.K_d * (c - dchi_d);
     terms.error_norm = chi_err.norm();
@@ -78,7 +78,7 @@ class PartnerAwareLaw {
 
     // Damped pseudo-inverse Delta^T (Delta Delta^T + lambda^2 I)^-1 applied to a vector.
     Eigen::Matrix<double, P, P> DDt;
-    DDt.noalias() = Delta_ * Delta_.transpose();
+    DDt.noalias() = Delta_.lazyProduct(Delta_.transpose());
     DDt.diagonal().array() += g.pinv_damping * g.pinv_damping;
     ldlt_.compute(DDt);
     TaskVector y = bracket;

@@ -79,23 +79,23 @@ class BaseEstimator {
     return true;
   }
 
-  // Switches to a new anchor frame (e.g. at the chair-to-feet contact switch) WITHOUT a jump: the
-  // new anchor's world pose is taken from the current estimate (forward kinematics at
+  // Switches to another anchor frame (e.g. at the chair-to-feet contact switch) WITHOUT a jump: the
+  // next anchor's world pose is taken from the current estimate (forward kinematics at
   // configuration(), run here into `d`, with the frame Jacobians), so the base estimate is
   // continuous across the switch. configuration() and velocity() are left as they are; the next
-  // update holds the new anchor still. Returns false, changing nothing (but `d`), without a
+  // update holds that anchor still. Returns false, changing nothing (but `d`), without a
   // current estimate (no successful update since init) or for an unknown frame.
   bool reanchor(FrameId new_anchor, Data& d) noexcept {
     if (!has_estimate_ || !valid_frame(new_anchor)) return false;
     Model::forward_kinematics(configuration_, d);
     Model::frame_jacobians(d);
-    const Eigen::Matrix3d& world_R_new = d.frame_rotation[slot(new_anchor)];
+    const Eigen::Matrix3d& world_R_next = d.frame_rotation[slot(new_anchor)];
     const Eigen::Vector3d& world_p_new_m = d.frame_position_m[slot(new_anchor)];
-    if (!world_R_new.allFinite() || !world_p_new_m.allFinite()) return false;
+    if (!world_R_next.allFinite() || !world_p_new_m.allFinite()) return false;
     anchor_ = new_anchor;
-    world_R_anchor_ = orthonormalized(world_R_new);
+    world_R_anchor_ = orthonormalized(world_R_next);
     world_p_anchor_ = world_p_new_m;
-    // base_T_anchor of the new anchor at the current joints, for fuse_imu before the next update.
+    // base_T_anchor of the next anchor at the current joints, for fuse_imu before the next update.
     const Eigen::Matrix3d& world_R_base = configuration_.base_rotation;
     base_R_anchor_ = world_R_base.transpose() * world_R_anchor_;
     base_p_anchor_m_ =

@@ -8,5 +8,6 @@ target_link_libraries(bench_model PRIVATE pact_model_pact_icub pact_reference be
 
 find_package(Threads REQUIRED)
 add_executable(bench_tick tick_bench.cpp)
+target_include_directories(bench_tick PRIVATE ../support)
 target_link_libraries(bench_tick PRIVATE pact_firmware benchmark::benchmark Threads::Threads
   pact_warnings)

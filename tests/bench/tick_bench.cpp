@@ -18,41 +18,16 @@
 
 #include "control/sit_to_stand_controller.hpp"
 #include "pact_icub_algorithms.hpp"
+#include "seated_sensor_frame.hpp"
 
 namespace {
 
 using Model = pact::model::pact_icub::Model;
-using J = Model::Joint;
 using Controller = pact::firmware::SitToStandController<Model, Model>;
 constexpr int kN = Model::kNumJoints, kNv = Model::kNumDofs;
 
 Controller::Sensors seated_frame(double t_s) {
-  Controller::Sensors s;
-  s.time_s = t_s;
-  for (auto* a : {&s.robot, &s.partner}) {
-    for (auto& j : a->joints) j = {0.0, 0.0, 0.0, 0, true};
-    for (auto& w : a->wrenches) w.valid = true;
-  }
-  auto set = [](auto& a, J j, double v) { a.joints[static_cast<int>(j)].position_rad = v; };
-  for (auto [hp, kn, ap] : {std::array<J, 3>{J::l_hip_pitch, J::l_knee, J::l_ankle_pitch},
-                            std::array<J, 3>{J::r_hip_pitch, J::r_knee, J::r_ankle_pitch}}) {
-    set(s.robot, hp, 1.54);
-    set(s.robot, kn, -1.74);
-    set(s.robot, ap, -0.28);
-  }
-  for (auto* a : {&s.robot, &s.partner}) {
-    for (auto [sp, el] : {std::array<J, 2>{J::l_shoulder_pitch, J::l_elbow},
-                          std::array<J, 2>{J::r_shoulder_pitch, J::r_elbow}}) {
-      set(*a, sp, -1.3);
-      set(*a, el, 0.5);
-    }
-  }
-  for (int j = 0; j < kN; ++j) {
-    s.robot.joints[j].velocity_rad_s = 0.05 * std::sin(j);
-    s.partner.joints[j].velocity_rad_s = 0.05 * std::cos(j);
-    s.partner.joints[j].torque_Nm = 2.0 * std::sin(3.0 * j);
-  }
-  return s;
+  return pact::test::seated_sensor_frame<Model>(t_s, /*moving=*/true);
 }
 
 struct Fixture {

@@ -304,6 +304,20 @@ TEST_F(GeneratedModel, SparseFactorizationSolvesTheMassMatrix) {
     model::solve_lower_transpose(d, z.data());
     const double quadratic = z.dot(d.mass_factor_inv_diagonal.cwiseProduct(z));
     EXPECT_NEAR(quadratic, b.dot(x), 1e-10 * std::abs(b.dot(x)));
+    // Six right-hand sides at once give the six single solves.
+    Eigen::Matrix<double, kNumDofs, 6, Eigen::RowMajor> B6;
+    for (int c = 0; c < 6; ++c) B6.col(c) = random_velocity();
+    Eigen::Matrix<double, kNumDofs, 6, Eigen::RowMajor> Z6 = B6;
+    model::solve_lower_transpose6(d, Z6.data());
+    Eigen::Matrix<double, kNumDofs, 6, Eigen::RowMajor> X6 = B6;
+    model::solve_mass_matrix6(d, X6.data());
+    for (int c = 0; c < 6; ++c) {
+      DofVector zc = B6.col(c), xc = B6.col(c);
+      model::solve_lower_transpose(d, zc.data());
+      model::solve_mass_matrix(d, xc.data());
+      EXPECT_LT(relative_error(Z6.col(c).eval(), zc), 1e-14);
+      EXPECT_LT(relative_error(X6.col(c).eval(), xc), 1e-14);
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 #include "allocation_counter.hpp"
 #include "control/sit_to_stand_controller.hpp"
 #include "pact_icub_algorithms.hpp"
+#include "seated_sensor_frame.hpp"
 
 namespace {
 
@@ -20,33 +21,8 @@ using Commands = Controller::Commands;
 using pact::firmware::TickStatus;
 using pact::hal::JointMode;
 
-void set(pact::hal::AgentSensors<Model::kNumJoints>& a, J j, double rad) {
-  a.joints[static_cast<int>(j)].position_rad = rad;
-}
-
-// The seated robot and the standing partner with its arms forward, all samples valid.
 Sensors seated_frame(double t_s) {
-  Sensors s;
-  s.time_s = t_s;
-  for (auto* a : {&s.robot, &s.partner}) {
-    for (auto& j : a->joints) j = {0.0, 0.0, 0.0, 0, true};
-    for (auto& w : a->wrenches) w.valid = true;
-    a->imu.valid = true;
-  }
-  for (auto [hp, kn, ap] : {std::array<J, 3>{J::l_hip_pitch, J::l_knee, J::l_ankle_pitch},
-                            std::array<J, 3>{J::r_hip_pitch, J::r_knee, J::r_ankle_pitch}}) {
-    set(s.robot, hp, 1.54);
-    set(s.robot, kn, -1.74);
-    set(s.robot, ap, -0.28);
-  }
-  for (auto* a : {&s.robot, &s.partner}) {
-    for (auto [sp, el] : {std::array<J, 2>{J::l_shoulder_pitch, J::l_elbow},
-                          std::array<J, 2>{J::r_shoulder_pitch, J::r_elbow}}) {
-      set(*a, sp, -1.3);
-      set(*a, el, 0.5);
-    }
-  }
-  return s;
+  return pact::test::seated_sensor_frame<Model>(t_s);
 }
 
 class ControllerTick : public ::testing::Test {

@@ -22,6 +22,10 @@ void factorize_mass_matrix(Data& d);                    // [mass_matrix]
 void solve_mass_matrix(const Data& d, double* x);       // [factorize_mass_matrix]
 // x <- L^-T x: half of the solve (M^-1 = L^-1 D^-1 L^-T); skips zero entries.
 void solve_lower_transpose(const Data& d, double* x);   // [factorize_mass_matrix]
+// M^-1 x for kNumDofs x 6 doubles, row-major: six right-hand sides at once.
+void solve_mass_matrix6(const Data& d, double* x);      // [factorize_mass_matrix]
+// The same for kNumDofs x 6 doubles, row-major (the six columns of one 6-D contact).
+void solve_lower_transpose6(const Data& d, double* x);  // [factorize_mass_matrix]
 void bias_forces(Data& d);               // [forward_velocities, spatial_inertias]
 void gravity_forces(Data& d);            // [spatial_inertias]
 // tau <- M(q) dnu + h(q, nu): recursive Newton-Euler.
@@ -65,6 +69,8 @@ struct Model {
   static void centroidal_momentum(Data& d) { pact::model::pact_icub::centroidal_momentum(d); }
   static void solve_mass_matrix(const Data& d, double* x) { pact::model::pact_icub::solve_mass_matrix(d, x); }
   static void solve_lower_transpose(const Data& d, double* x) { pact::model::pact_icub::solve_lower_transpose(d, x); }
+  static void solve_mass_matrix6(const Data& d, double* x) { pact::model::pact_icub::solve_mass_matrix6(d, x); }
+  static void solve_lower_transpose6(const Data& d, double* x) { pact::model::pact_icub::solve_lower_transpose6(d, x); }
   static void inverse_dynamics(const DofVector& dnu, Data& d, DofVector& tau) { pact::model::pact_icub::inverse_dynamics(dnu, d, tau); }
   static void update_all(const Configuration& q, const DofVector& nu, Data& d) { pact::model::pact_icub::update_all(q, nu, d); }
 };

@@ -183,7 +183,11 @@ int main(int argc, char** argv) {
               tick / 1000.0, reporter.p999_us["controller_tick"]);
   std::printf("naive dense composite:                      %.2f us median, %.2f us p99.9\n",
               naive / 1000.0, reporter.p999_us["naive_dense"]);
-  if (tick > 0) std::printf("speed-up over naive: %.2fx\n", naive / tick);
+  // naive_dense runs the tick too (for the per-agent inputs it reads), so its dense chain
+  // alone costs the difference.
+  std::printf("dense composite chain alone:                %.2f us (naive minus tick)\n",
+              (naive - tick) / 1000.0);
+  if (tick > 0) std::printf("speed-up of the tick over the naive total: %.2fx\n", naive / tick);
   std::printf("controller static memory: %zu bytes (sizeof the controller object)\n",
               sizeof(Controller));
   std::printf("stack used by one tick: %zu bytes (painted thread stack)\n",

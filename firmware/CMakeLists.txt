@@ -12,7 +12,9 @@ function(pact_add_model target folder name)
   target_include_directories(${target} PUBLIC ${folder})
   target_link_libraries(${target} PUBLIC Eigen3::Eigen PRIVATE pact_firmware_flags)
   # The generated code is straight-line arithmetic; -O3 pays off even in Debug builds' tests.
-  target_compile_options(${target} PRIVATE -O3)
+  # Its debug information is of little use and makes sanitizer builds crawl (variable tracking
+  # of thousand-line functions), so it has none.
+  target_compile_options(${target} PRIVATE -O3 -g0)
 endfunction()
 
 # Every folder under model/ is a generated model (tools/pact codegen writes them):

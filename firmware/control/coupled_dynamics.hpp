@@ -9,7 +9,6 @@
 // tests and tools.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -34,8 +33,6 @@ class CoupledDynamics {
   using RowsMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
   template <int C>
   using RowsBy = Eigen::Matrix<double, Eigen::Dynamic, C, 0, kMaxRows, C>;
-  template <int R>
-  using ByRows = Eigen::Matrix<double, R, Eigen::Dynamic, 0, R, kMaxRows>;
   using JointsH = Eigen::Matrix<double, kNH, 1>;
   using JointsR = Eigen::Matrix<double, kNR, 1>;
   using DofsR = Eigen::Matrix<double, kNvR, 1>;
@@ -51,7 +48,7 @@ class CoupledDynamics {
   // the constraint manifold. The count of dropped pivots goes into the tick status.
   static constexpr double kRankTolerance = 1e-10;
 
-  // After both agents' update_all (frames, Jacobians, dJ*nu, M factorized, h). A known
+  // After both agents' kinematics and dynamics (frames, Jacobians, dJ*nu, M factorized, h). A known
   // generalized force on R (e.g. a measured wrench not modelled as a contact) may be given.
   void update(const ContactSet& contacts, const typename ModelH::Data& dH,
               const typename ModelR::Data& dR, const DofsR* robot_known_force = nullptr) noexcept {
@@ -73,8 +70,8 @@ class CoupledDynamics {
     for (int i = 0; i < contacts.count(); ++i) {
       for (int j = i; j < contacts.count(); ++j) {
         Eigen::Matrix<double, 6, 6> block = Eigen::Matrix<double, 6, 6>::Zero();
-        add_block<kNvH>(ZH_, dH.mass_factor_inv_diagonal, maskH_[i] & maskH_[j], i, j, block);
-        add_block<kNvR>(ZR_, dR.mass_factor_inv_diagonal, maskR_[i] & maskR_[j], i, j, block);
+        add_block(ZH_, dH.mass_factor_inv_diagonal, maskH_[i] & maskH_[j], i, j, block);
+        add_block(ZR_, dR.mass_factor_inv_diagonal, maskR_[i] & maskR_[j], i, j, block);
         Gamma_.template block<6, 6>(6 * i, 6 * j) = block;
         Gamma_.template block<6, 6>(6 * j, 6 * i) = block.transpose();
       }
@@ -215,7 +212,7 @@ class CoupledDynamics {
   }
 
   // block += Z_i^T D^-1 Z_j over the DoFs in `common`.
-  template <int kNv, typename Z, typename Dinv>
+  template <typename Z, typename Dinv>
   static void add_block(const Z& Za, const Dinv& dinv, Mask common, int i, int j,
                         Eigen::Matrix<double, 6, 6>& block) noexcept {
     for (int r = 0; common != 0; ++r, common >>= 1) {

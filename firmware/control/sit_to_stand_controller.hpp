@@ -143,7 +143,6 @@ class SitToStandController {
     JointsR tau;
     law_.compute(config_.mode, config_.law, A, b_H, c, task_.error(), task_.desired_rate(),
                  task_.integral(), tau_0, tau, terms_);
-    coupled_.contact_wrenches(tau_H, tau, wrenches_);
 
     limited_ = 0;
     for (int j = 0; j < kNR; ++j) {
@@ -158,6 +157,8 @@ class SitToStandController {
       }
       cmd.joints[j] = {hal::JointMode::kTorque, tau(j), 0.0};
     }
+    // The wrenches the commanded (saturated) torques produce, for the status.
+    coupled_.contact_wrenches(tau_H, tau, wrenches_);
   }
 
   bool estimate_ok(const Sensors& s, bool wrenches) noexcept {

@@ -1,7 +1,6 @@
 // M = L^T D L exploiting the branch-induced sparsity of the tree (Featherstone, RBDA 6.3):
 // L(k, i) is non-zero only where DoF i is an ancestor of DoF k, so the factorization and the
 // solves are unrolled over exactly those pairs.
-#include <algorithm>
 
 #include "code_writer.hpp"
 #include "emit.hpp"
@@ -42,50 +41,30 @@ std::string emit_factorization_source(const EmitContext& c) {
   w.line("#include \"", c.file("algorithms.hpp"), "\"");
   w.blank();
   w.open_namespace(c.ns());
-  w.open_namespace("");
   w.blank();
   const auto parent = dof_parents(c);
   const auto order = dof_order(c);
-  std::size_t depth = 1;
-  for (int k = 0; k < c.num_dofs(); ++k) depth = std::max(depth, ancestors(parent, k).size());
-  // The factorization loops over constant ancestor tables: unrolled, it is 34 KB of code and
-  // the whole tick runs slower for the instruction-cache misses (docs/benchmarks.md).
-  w.line("// The DoFs above each DoF, nearest first: the only places L is not zero.");
-  w.line("constexpr int kMaxAncestors = ", depth, ";");
-  w.open("struct Ancestors");
-  w.line("int count;");
-  w.line("int dof[kMaxAncestors];");
-  w.close("};");
-  w.line("constexpr std::array<Ancestors, kNumDofs> kAncestors = {{");
-  for (int k = 0; k < c.num_dofs(); ++k) {
-    const auto a = ancestors(parent, k);
-    std::string list;
-    for (int i : a) list += (list.empty() ? "" : ", ") + std::to_string(i);
-    w.line("    {", a.size(), ", {", list, "}},  // DoF ", k);
-  }
-  w.line("}};");
-  std::string order_text;
-  for (int k : order) order_text += (order_text.empty() ? "" : ", ") + std::to_string(k);
-  w.line("// DoFs with every parent before its children.");
-  w.line("constexpr std::array<int, kNumDofs> kDofOrder = {", order_text, "};");
-  w.blank();
-  w.line("}  // namespace");
-  w.blank();
+  // Everything here is unrolled over the non-zero pairs of L. Measured both ways (see
+  // docs/benchmarks.md): as loops over constant ancestor tables the factorization alone is 2.4x
+  // slower, which costs the controller tick more than the instruction-cache misses of its 34 KB.
   w.open("void factorize_mass_matrix(Data& d)");
   w.line("MassMatrix& H = d.mass_factor;");
   w.line("H = d.mass_matrix;");
-  w.open("for (int n = kNumDofs - 1; n >= 0; --n)");
-  w.line("const int k = kDofOrder[n];");
-  w.line("const Ancestors& up = kAncestors[k];");
-  w.line("const double inv = 1.0 / H(k, k);");
-  w.line("d.mass_factor_inv_diagonal(k) = inv;");
-  w.open("for (int u = 0; u < up.count; ++u)");
-  w.line("const int i = up.dof[u];");
-  w.line("const double a = H(k, i) * inv;");
-  w.line("for (int v = u; v < up.count; ++v) H(i, up.dof[v]) -= a * H(k, up.dof[v]);");
-  w.line("H(k, i) = a;");
-  w.close();
-  w.close();
+  w.line("double a;");
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int k = *it;
+    const auto anc = ancestors(parent, k);
+    w.line("d.mass_factor_inv_diagonal(", k, ") = 1.0 / H(", k, ", ", k, ");");
+    for (std::size_t n = 0; n < anc.size(); ++n) {
+      const int i = anc[n];
+      w.line("a = H(", k, ", ", i, ") * d.mass_factor_inv_diagonal(", k, ");");
+      for (std::size_t m = n; m < anc.size(); ++m) {
+        const int j = anc[m];
+        w.line("H(", i, ", ", j, ") -= a * H(", k, ", ", j, ");");
+      }
+      w.line("H(", k, ", ", i, ") = a;");
+    }
+  }
   w.close();
   w.blank();
   // x <- L^-T x alone: with D it gives Q M^-1 Q^T = (L^-T Q^T)^T D^-1 (L^-T Q^T). A frame

@@ -29,14 +29,14 @@ class ConstraintFactor {
                    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, kMax>>& A,
                double relative_floor) noexcept {
     n_ = static_cast<int>(A.rows());
-    L_ = A;
+    L_ = A.transpose();  // A is symmetric: this is A, copied in memory order
     dropped_ = 0;
     double max_diag = 0.0;
     for (int i = 0; i < n_; ++i) max_diag = std::max(max_diag, A(i, i));
     const double floor = relative_floor * max_diag;
     for (int i = 0; i < n_; ++i) {
       int first = 0;
-      while (first < i && A(i, first) == 0.0) ++first;
+      while (first < i && L_(i, first) == 0.0) ++first;
       start_[i] = first;
     }
     // Plain loops over raw rows: at these sizes Eigen's per-expression overhead for dynamic

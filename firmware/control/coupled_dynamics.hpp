@@ -56,17 +56,23 @@ class CoupledDynamics {
     dR_ = &dR;
     contacts_ = contacts;
     const int rows = contacts.rows();
-    QH_.setZero(rows, kNvH);
-    QR_.setZero(rows, kNvR);
-    dQV_.setZero(rows);
-    for (int i = 0; i < contacts.count(); ++i) fill_rows(contacts[i], 6 * i, dH, dR);
+    // Every row is written below (the rows of a contact that does not touch an agent are zero
+    // in its block), so nothing is cleared first.
+    QH_.resize(rows, kNvH);
+    QR_.resize(rows, kNvR);
+    dQV_.resize(rows);
+    for (int i = 0; i < contacts.count(); ++i) {
+      if (!contacts[i].involves_partner()) QH_.template middleRows<6>(6 * i).setZero();
+      if (!contacts[i].involves_robot()) QR_.template middleRows<6>(6 * i).setZero();
+      fill_rows(contacts[i], 6 * i, dH, dR);
+    }
 
     // Gamma_a = Q_a M_a^-1 Q_a^T = Z_a^T D_a^-1 Z_a with Z_a = L_a^-T Q_a^T (M_a = L^T D L).
     // Z keeps the sparsity of the Jacobians (a frame's chain and the base), so each 6 x 6 block
     // of Gamma sums only over the DoFs two contacts share.
     half_solve<ModelH>(dH, QH_, ZH_, maskH_, [](const Contact& c) { return c.involves_partner(); });
     half_solve<ModelR>(dR, QR_, ZR_, maskR_, [](const Contact& c) { return c.involves_robot(); });
-    Gamma_.setZero(rows, rows);
+    Gamma_.resize(rows, rows);  // every block is written
     for (int i = 0; i < contacts.count(); ++i) {
       for (int j = i; j < contacts.count(); ++j) {
         Eigen::Matrix<double, 6, 6> block = Eigen::Matrix<double, 6, 6>::Zero();
@@ -84,15 +90,24 @@ class CoupledDynamics {
     uR_ = dR.bias_forces;
     if (robot_known_force != nullptr) uR_ -= *robot_known_force;
     ModelR::solve_mass_matrix(dR, uR_.data());
-    G3_ = QH_ * uH_ + QR_ * uR_ - dQV_;
+    G3_ = -dQV_;
+    add_Q_times(
+        QH_, uH_, [](const Contact& c) { return c.involves_partner(); }, G3_);
+    add_Q_times(
+        QR_, uR_, [](const Contact& c) { return c.involves_robot(); }, G3_);
     solve_gamma(G3_);
   }
 
   // f* = G1 tau_H + G2 tau_R + G3: one wrench per contact, [force; torque about the contact
   // point], world axes; for mutual contacts the wrench R applies on H.
   void contact_wrenches(const JointsH& tau_H, const JointsR& tau_R, RowsVector& f) const noexcept {
-    f = -(QH_ * inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H) +
-          QR_ * inverse_mass_times_joint_torque<ModelR>(*dR_, tau_R));
+    f.setZero(rows());
+    add_Q_times(
+        QH_, -inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H),
+        [](const Contact& c) { return c.involves_partner(); }, f);
+    add_Q_times(
+        QR_, -inverse_mass_times_joint_torque<ModelR>(*dR_, tau_R),
+        [](const Contact& c) { return c.involves_robot(); }, f);
     solve_gamma(f);
     f += G3_;
   }
@@ -129,38 +144,39 @@ class CoupledDynamics {
     robot_task_given(J, K, dJ_nu, tau_H, A, b_H, c);
   }
 
-  // The same with K = M_R^-1 J^T given. For the centroidal momentum K is known in closed form:
-  // J_cmm = X_G M[0:6, :] (the base rows of M moved to the CoM), so M^-1 J_cmm^T = [X_G^T; 0].
+  // The same with K = M_R^-1 J^T given.
   template <int P>
   void robot_task_given(const Eigen::Matrix<double, P, kNvR>& J,
                         const Eigen::Matrix<double, kNvR, P>& K,
                         const Eigen::Matrix<double, P, 1>& dJ_nu, const JointsH& tau_H,
                         Eigen::Matrix<double, P, kNR>& A, Eigen::Matrix<double, P, 1>& b_H,
                         Eigen::Matrix<double, P, 1>& c) const noexcept {
-    Eigen::Matrix<double, Eigen::Dynamic, P, 0, kMaxRows, P> St(rows(), P);  // (T Gamma^-1)^T
-    // Small products: lazyProduct keeps Eigen from packing them for its blocked GEMM.
+    TaskRows<P> St(rows(), P);
     St.noalias() = QR_.lazyProduct(K);  // T^T
-    c = dJ_nu;
-    c.noalias() += St.transpose() * G3_;
-    c.noalias() -= J * uR_;
-    solve_gamma(St);
-    // M^-1 (J^T - Q_R^T S^T) = K - M^-1 Q_R^T S^T
-    Eigen::Matrix<double, kNvR, P, P == 1 ? Eigen::ColMajor : Eigen::RowMajor> Y;
-    Y.noalias() = QR_.transpose().lazyProduct(St);
-    if constexpr (P == 6) {
-      ModelR::solve_mass_matrix6(*dR_, Y.data());
-    } else {
-      for (int k = 0; k < P; ++k) {
-        DofsR y = Y.col(k);
-        ModelR::solve_mass_matrix(*dR_, y.data());
-        Y.col(k) = y;
-      }
-    }
-    A = (K.template bottomRows<kNR>() - Y.template bottomRows<kNR>()).transpose();
-    b_H.noalias() = -St.transpose() * (QH_ * inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H));
+    task_terms(J, K.template bottomRows<kNR>(), dJ_nu, tau_H, St, A, b_H, c);
   }
 
-  // M_R^-1 J_cmm^T in closed form (see robot_task_given).
+  // The centroidal momentum task, J = J_cmm: M_R^-1 J_cmm^T = [X_G^T; 0] exactly (J_cmm is the
+  // base rows of M moved to the CoM), so T^T = Q_R K needs only Q_R's six base columns and K's
+  // joint rows are zero.
+  void robot_momentum_task(const JointsH& tau_H, Eigen::Matrix<double, 6, kNR>& A,
+                           Eigen::Matrix<double, 6, 1>& b_H,
+                           Eigen::Matrix<double, 6, 1>& c) const noexcept {
+    const Eigen::Matrix<double, kNvR, 6> K = inverse_mass_times_cmm_transpose(*dR_);
+    TaskRows<6> St(rows(), 6);
+    const Eigen::Matrix<double, 6, 6> K_base = K.template topRows<6>();
+    for (int i = 0; i < contacts_.count(); ++i) {
+      if (contacts_[i].involves_robot()) {
+        St.template middleRows<6>(6 * i).noalias() = QR_.template block<6, 6>(6 * i, 0) * K_base;
+      } else {
+        St.template middleRows<6>(6 * i).setZero();
+      }
+    }
+    task_terms<6>(dR_->centroidal_matrix, Eigen::Matrix<double, kNR, 6>::Zero(),
+                  dR_->centroidal_bias, tau_H, St, A, b_H, c);
+  }
+
+  // M_R^-1 J_cmm^T in closed form (see robot_momentum_task).
   static Eigen::Matrix<double, kNvR, 6> inverse_mass_times_cmm_transpose(
       const typename ModelR::Data& dR) noexcept {
     const Eigen::Vector3d g = dR.com_position_m - dR.body_position_m[0];
@@ -189,6 +205,56 @@ class CoupledDynamics {
   }
 
  private:
+  template <int P>
+  using TaskRows = Eigen::Matrix<double, Eigen::Dynamic, P, 0, kMaxRows, P>;
+
+  // Given St = T^T = Q_R M_R^-1 J^T and the joint rows of M_R^-1 J^T: with S = T Gamma^-1,
+  // A = [M_R^-1 (J^T - Q_R^T S^T)]_joints^T, b_H = -S Q_H M_H^-1 B_H tau_H,
+  // c = dJ nu + T G3 - J M_R^-1 h_R.
+  template <int P, typename KJoints>
+  void task_terms(const Eigen::Matrix<double, P, kNvR>& J, const KJoints& K_joints,
+                  const Eigen::Matrix<double, P, 1>& dJ_nu, const JointsH& tau_H, TaskRows<P>& St,
+                  Eigen::Matrix<double, P, kNR>& A, Eigen::Matrix<double, P, 1>& b_H,
+                  Eigen::Matrix<double, P, 1>& c) const noexcept {
+    c = dJ_nu;
+    c.noalias() += St.transpose() * G3_;
+    c.noalias() -= J * uR_;
+    solve_gamma(St);  // now S^T
+    // Y = Q_R^T S^T, contact by contact (fixed-size blocks), then M^-1 Y.
+    Eigen::Matrix<double, kNvR, P, P == 1 ? Eigen::ColMajor : Eigen::RowMajor> Y;
+    Y.setZero();
+    for (int i = 0; i < contacts_.count(); ++i) {
+      if (!contacts_[i].involves_robot()) continue;
+      Y.noalias() +=
+          QR_.template middleRows<6>(6 * i).transpose() * St.template middleRows<6>(6 * i);
+    }
+    if constexpr (P == 6) {
+      ModelR::solve_mass_matrix6(*dR_, Y.data());
+    } else {
+      for (int k = 0; k < P; ++k) {
+        DofsR y = Y.col(k);
+        ModelR::solve_mass_matrix(*dR_, y.data());
+        Y.col(k) = y;
+      }
+    }
+    A = (K_joints - Y.template bottomRows<kNR>()).transpose();
+    RowsVector push = RowsVector::Zero(rows());  // Q_H M_H^-1 B_H tau_H
+    add_Q_times(
+        QH_, inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H),
+        [](const Contact& c) { return c.involves_partner(); }, push);
+    b_H.noalias() = -St.transpose() * push;
+  }
+
+  // out += Q_a x over the contacts that touch agent a, one fixed-size 6-row block at a time.
+  template <typename Q, typename X, typename Involves>
+  void add_Q_times(const Q& Qa, const X& x, Involves involves, RowsVector& out) const noexcept {
+    for (int i = 0; i < contacts_.count(); ++i) {
+      if (involves(contacts_[i])) {
+        out.template segment<6>(6 * i).noalias() += Qa.template middleRows<6>(6 * i) * x;
+      }
+    }
+  }
+
   using Mask = std::uint64_t;  // one bit per DoF of an agent
   static_assert(kNvH <= 64 && kNvR <= 64, "support masks hold 64 DoFs");
 
@@ -196,7 +262,7 @@ class CoupledDynamics {
   void half_solve(const typename Model::Data& d, const Q& Qa, Z& Za,
                   std::array<Mask, kMaxContacts>& mask, Involves involves) noexcept {
     constexpr int kNv = Model::kNumDofs;
-    Za.setZero(kNv, Qa.rows());
+    Za.resize(kNv, Qa.rows());  // columns of contacts not touching the agent are never read
     for (int i = 0; i < contacts_.count(); ++i) {
       mask[i] = 0;
       if (!involves(contacts_[i])) continue;

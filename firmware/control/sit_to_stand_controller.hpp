@@ -128,10 +128,7 @@ class SitToStandController {
     }
     Eigen::Matrix<double, 6, kNR> A;
     Vector6 b_H, c;
-    coupled_.robot_task_given(
-        dR_.centroidal_matrix,
-        CoupledDynamics<ModelH, ModelR>::inverse_mass_times_cmm_transpose(dR_), dR_.centroidal_bias,
-        tau_H, A, b_H, c);
+    coupled_.robot_momentum_task(tau_H, A, b_H, c);
 
     // Postural torque for the null space: PD toward the state's posture plus gravity.
     JointsR tau_0;

@@ -232,7 +232,11 @@ class LyapunovTest : public CoupledDynamicsTest {
     coupled_.update(contact_set(0), H_.d, R_.d);
     Eigen::Matrix<double, 6, kN> A;
     Eigen::Matrix<double, 6, 1> b_H, c;
-    coupled_.robot_task<6>(R_.d.centroidal_matrix, R_.d.centroidal_bias, t.tau_H, A, b_H, c);
+    if (use_momentum_task_) {
+      coupled_.robot_momentum_task(t.tau_H, A, b_H, c);
+    } else {
+      coupled_.robot_task<6>(R_.d.centroidal_matrix, R_.d.centroidal_bias, t.tau_H, A, b_H, c);
+    }
     pact::firmware::MomentumTask task;
     const Eigen::Vector3d com = R_.d.com_position_m;
     task.reset(pact::model::pact_icub::kTotalMass_kg, com, com + t.com_d_at_reset);
@@ -255,6 +259,7 @@ class LyapunovTest : public CoupledDynamicsTest {
     return out;
   }
   pact::firmware::LawGains<6> gains_;
+  bool use_momentum_task_ = false;  // the general task path, or the closed-form one
 };
 
 TEST_F(LyapunovTest, PartnerAwareLawMeetsItsLyapunovEquality) {
@@ -271,6 +276,17 @@ TEST_F(LyapunovTest, PartnerAwareLawMeetsItsLyapunovEquality) {
   }
   EXPECT_GT(helping, 5);  // both signs of alpha were exercised
   EXPECT_GT(hindering, 5);
+}
+
+TEST_F(LyapunovTest, ClosedFormMomentumTaskMeetsItToo) {
+  use_momentum_task_ = true;
+  for (int n = 0; n < 40; ++n) {
+    randomize(H_);
+    randomize(R_);
+    const LyapunovCase c = run(ControlMode::kPartnerAware, draw());
+    const double expected = -c.KD_term + std::min(0.0, c.alpha) * c.error_norm;
+    EXPECT_LT(std::abs(c.dV - expected), 1e-8 * (c.KD_term + std::abs(c.alpha) * c.error_norm));
+  }
 }
 
 TEST_F(LyapunovTest, CancelModeGivesTheNominalDecay) {

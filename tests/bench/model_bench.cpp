@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "median_reporter.hpp"
 #include "pact_icub_algorithms.hpp"
 #include "reference_model.hpp"
 
@@ -134,26 +135,11 @@ PACT_BENCH(generated_solve_mass_matrix, m::DofVector x = f.nu; m::solve_mass_mat
 PACT_BENCH(generated_bundle, generated_bundle(f));
 PACT_BENCH(reference_bundle, reference_bundle(f));
 
-// Collects the medians so the ratios can be printed after the usual table.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  RatioReporter() : ConsoleReporter(OO_Tabular) {}
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
-        median_ns[r.run_name.function_name] = r.GetAdjustedRealTime();
-      }
-    }
-  }
-  std::map<std::string, double> median_ns;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;  // plain text: the table is also written to a file
+  pact::bench::MedianReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::printf("\n%-26s %14s %14s %9s\n", "function (median)", "generated ns", "reference ns",
               "speed-up");

@@ -11,12 +11,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "control/sit_to_stand_controller.hpp"
+#include "median_reporter.hpp"
 #include "pact_icub_algorithms.hpp"
 #include "seated_sensor_frame.hpp"
 
@@ -155,27 +155,11 @@ std::size_t measure_tick_stack_bytes() {
   return kStack - untouched;  // includes the thread start-up frames (a few hundred bytes)
 }
 
-class MedianReporter : public benchmark::ConsoleReporter {
- public:
-  MedianReporter() : ConsoleReporter(OO_Tabular) {}
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
-        median_ns[r.run_name.function_name] = r.GetAdjustedRealTime();
-        const auto p = r.counters.find("p99.9_us");
-        if (p != r.counters.end()) p999_us[r.run_name.function_name] = p->second;
-      }
-    }
-  }
-  std::map<std::string, double> median_ns, p999_us;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  MedianReporter reporter;
+  pact::bench::MedianReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const double tick = reporter.median_ns["controller_tick"];
   const double naive = reporter.median_ns["naive_dense"];

@@ -101,15 +101,18 @@ class CoupledDynamics {
   // f* = G1 tau_H + G2 tau_R + G3: one wrench per contact, [force; torque about the contact
   // point], world axes; for mutual contacts the wrench R applies on H.
   void contact_wrenches(const JointsH& tau_H, const JointsR& tau_R, RowsVector& f) const noexcept {
-    f.setZero(rows());
-    add_Q_times(
-        QH_, -inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H),
-        [](const Contact& c) { return c.involves_partner(); }, f);
-    add_Q_times(
-        QR_, -inverse_mass_times_joint_torque<ModelR>(*dR_, tau_R),
-        [](const Contact& c) { return c.involves_robot(); }, f);
-    solve_gamma(f);
-    f += G3_;
+    wrenches_from_push(partner_push(tau_H), tau_R, f);
+  }
+
+  // The partner's joint torques are an input of the tick: their push on the constraints,
+  // Q_H M_H^-1 B_H tau_H, is formed once here and used by both overloads below.
+  void set_partner_torques(const JointsH& tau_H) noexcept { partner_push_ = partner_push(tau_H); }
+  void contact_wrenches(const JointsR& tau_R, RowsVector& f) const noexcept {
+    wrenches_from_push(partner_push_, tau_R, f);
+  }
+  void robot_momentum_task(Eigen::Matrix<double, 6, kNR>& A, Eigen::Matrix<double, 6, 1>& b_H,
+                           Eigen::Matrix<double, 6, 1>& c) const noexcept {
+    momentum_task_with_push(partner_push_, A, b_H, c);
   }
 
   // G1 = -Gamma^-1 Q_H M_H^-1 B_H and G2 = -Gamma^-1 Q_R M_R^-1 B_R, explicitly: one mass
@@ -153,7 +156,7 @@ class CoupledDynamics {
                         Eigen::Matrix<double, P, 1>& c) const noexcept {
     TaskRows<P> St(rows(), P);
     St.noalias() = QR_.lazyProduct(K);  // T^T
-    task_terms(J, K.template bottomRows<kNR>(), dJ_nu, tau_H, St, A, b_H, c);
+    task_terms(J, K.template bottomRows<kNR>(), dJ_nu, partner_push(tau_H), St, A, b_H, c);
   }
 
   // The centroidal momentum task, J = J_cmm: M_R^-1 J_cmm^T = [X_G^T; 0] exactly (J_cmm is the
@@ -162,6 +165,12 @@ class CoupledDynamics {
   void robot_momentum_task(const JointsH& tau_H, Eigen::Matrix<double, 6, kNR>& A,
                            Eigen::Matrix<double, 6, 1>& b_H,
                            Eigen::Matrix<double, 6, 1>& c) const noexcept {
+    momentum_task_with_push(partner_push(tau_H), A, b_H, c);
+  }
+
+  void momentum_task_with_push(const RowsVector& push, Eigen::Matrix<double, 6, kNR>& A,
+                               Eigen::Matrix<double, 6, 1>& b_H,
+                               Eigen::Matrix<double, 6, 1>& c) const noexcept {
     const Eigen::Matrix<double, kNvR, 6> K = inverse_mass_times_cmm_transpose(*dR_);
     TaskRows<6> St(rows(), 6);
     const Eigen::Matrix<double, 6, 6> K_base = K.template topRows<6>();
@@ -173,7 +182,7 @@ class CoupledDynamics {
       }
     }
     task_terms<6>(dR_->centroidal_matrix, Eigen::Matrix<double, kNR, 6>::Zero(),
-                  dR_->centroidal_bias, tau_H, St, A, b_H, c);
+                  dR_->centroidal_bias, push, St, A, b_H, c);
   }
 
   // M_R^-1 J_cmm^T in closed form (see robot_momentum_task).
@@ -208,12 +217,33 @@ class CoupledDynamics {
   template <int P>
   using TaskRows = Eigen::Matrix<double, Eigen::Dynamic, P, 0, kMaxRows, P>;
 
-  // Given St = T^T = Q_R M_R^-1 J^T and the joint rows of M_R^-1 J^T: with S = T Gamma^-1,
+  // f* = -Gamma^-1 (push + Q_R M_R^-1 B_R tau_R) + G3.
+  void wrenches_from_push(const RowsVector& push, const JointsR& tau_R,
+                          RowsVector& f) const noexcept {
+    f = -push;
+    add_Q_times(
+        QR_, -inverse_mass_times_joint_torque<ModelR>(*dR_, tau_R),
+        [](const Contact& c) { return c.involves_robot(); }, f);
+    solve_gamma(f);
+    f += G3_;
+  }
+
+  // Q_H M_H^-1 B_H tau_H: what the partner's torques do to the constraints.
+  RowsVector partner_push(const JointsH& tau_H) const noexcept {
+    RowsVector push = RowsVector::Zero(rows());
+    add_Q_times(
+        QH_, inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H),
+        [](const Contact& c) { return c.involves_partner(); }, push);
+    return push;
+  }
+
+  // Given St = T^T = Q_R M_R^-1 J^T and the joint rows of M_R^-1 J^T (push = Q_H M_H^-1 B tau_H):
+  // with S = T Gamma^-1,
   // A = [M_R^-1 (J^T - Q_R^T S^T)]_joints^T, b_H = -S Q_H M_H^-1 B_H tau_H,
   // c = dJ nu + T G3 - J M_R^-1 h_R.
   template <int P, typename KJoints>
   void task_terms(const Eigen::Matrix<double, P, kNvR>& J, const KJoints& K_joints,
-                  const Eigen::Matrix<double, P, 1>& dJ_nu, const JointsH& tau_H, TaskRows<P>& St,
+                  const Eigen::Matrix<double, P, 1>& dJ_nu, const RowsVector& push, TaskRows<P>& St,
                   Eigen::Matrix<double, P, kNR>& A, Eigen::Matrix<double, P, 1>& b_H,
                   Eigen::Matrix<double, P, 1>& c) const noexcept {
     c = dJ_nu;
@@ -238,10 +268,6 @@ class CoupledDynamics {
       }
     }
     A = (K_joints - Y.template bottomRows<kNR>()).transpose();
-    RowsVector push = RowsVector::Zero(rows());  // Q_H M_H^-1 B_H tau_H
-    add_Q_times(
-        QH_, inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H),
-        [](const Contact& c) { return c.involves_partner(); }, push);
     b_H.noalias() = -St.transpose() * push;
   }
 
@@ -352,6 +378,7 @@ class CoupledDynamics {
   Eigen::Matrix<double, kNvH, 1> uH_;  // M_H^-1 h_H
   DofsR uR_;                           // M_R^-1 (h_R - known force)
   RowsVector G3_;
+  RowsVector partner_push_;  // Q_H M_H^-1 B_H tau_H of set_partner_torques
   int dropped_pivots_ = 0;
 };
 

@@ -128,7 +128,8 @@ class SitToStandController {
     }
     Eigen::Matrix<double, 6, kNR> A;
     Vector6 b_H, c;
-    coupled_.robot_momentum_task(tau_H, A, b_H, c);
+    coupled_.set_partner_torques(tau_H);
+    coupled_.robot_momentum_task(A, b_H, c);
 
     // Postural torque for the null space: PD toward the state's posture plus gravity.
     JointsR tau_0;
@@ -155,7 +156,7 @@ class SitToStandController {
       cmd.joints[j] = {hal::JointMode::kTorque, tau(j), 0.0};
     }
     // The wrenches the commanded (saturated) torques produce, for the status.
-    coupled_.contact_wrenches(tau_H, tau, wrenches_);
+    coupled_.contact_wrenches(tau, wrenches_);
   }
 
   bool estimate_ok(const Sensors& s, bool wrenches) noexcept {

@@ -140,6 +140,11 @@ TEST_F(CoupledDynamicsTest, WrenchesEqualTheKktMultiplierAndKeepTheConstraints) 
     Qtf << coupled_.QH().transpose() * f, coupled_.QR().transpose() * f;
     Qtf_ref << coupled_.QH().transpose() * ref.f, coupled_.QR().transpose() * ref.f;
     EXPECT_LT((Qtf - Qtf_ref).norm(), 1e-9 * Qtf_ref.norm()) << "contact set " << n % 4;
+    // The same f* with the partner's torques set once for the tick.
+    coupled_.set_partner_torques(tau_H);
+    Coupled::RowsVector f_set;
+    coupled_.contact_wrenches(tau_R, f_set);
+    EXPECT_LT((f_set - f).norm(), 1e-12 * f.norm());
     // The same f* from the explicit gains G1, G2, G3.
     Coupled::RowsBy<kN> G1;
     Coupled::RowsBy<kN> G2;
@@ -233,7 +238,12 @@ class LyapunovTest : public CoupledDynamicsTest {
     Eigen::Matrix<double, 6, kN> A;
     Eigen::Matrix<double, 6, 1> b_H, c;
     if (use_momentum_task_) {
-      coupled_.robot_momentum_task(t.tau_H, A, b_H, c);
+      coupled_.set_partner_torques(t.tau_H);
+      coupled_.robot_momentum_task(A, b_H, c);
+      Eigen::Matrix<double, 6, kN> A2;
+      Eigen::Matrix<double, 6, 1> b2, c2;
+      coupled_.robot_momentum_task(t.tau_H, A2, b2, c2);  // the same, torques given directly
+      EXPECT_EQ((A - A2).norm() + (b_H - b2).norm() + (c - c2).norm(), 0.0);
     } else {
       coupled_.robot_task<6>(R_.d.centroidal_matrix, R_.d.centroidal_bias, t.tau_H, A, b_H, c);
     }

@@ -34,6 +34,19 @@ std::vector<int> ancestors(const std::vector<int>& parent, int k) {
   return a;
 }
 
+// Calls f(k, ancestors of k) for every DoF, descendants first: the order of the L^-T passes.
+template <typename F>
+void leaves_first(const std::vector<int>& parent, const std::vector<int>& order, F f) {
+  for (auto it = order.rbegin(); it != order.rend(); ++it) f(*it, ancestors(parent, *it));
+}
+
+// The six-wide update the six-column solves are written in.
+void emit_axpy6(CodeWriter& w) {
+  w.line("auto axpy = [x](int to, double l, int from) {");
+  w.line("  for (int c = 0; c < 6; ++c) x[6 * to + c] -= l * x[6 * from + c];");
+  w.line("};");
+}
+
 }  // namespace
 
 std::string emit_factorization_source(const EmitContext& c) {
@@ -51,9 +64,7 @@ std::string emit_factorization_source(const EmitContext& c) {
   w.line("MassMatrix& H = d.mass_factor;");
   w.line("H = d.mass_matrix;");
   w.line("double a;");
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const int k = *it;
-    const auto anc = ancestors(parent, k);
+  leaves_first(parent, order, [&](int k, const std::vector<int>& anc) {
     w.line("d.mass_factor_inv_diagonal(", k, ") = 1.0 / H(", k, ", ", k, ");");
     for (std::size_t n = 0; n < anc.size(); ++n) {
       const int i = anc[n];
@@ -64,7 +75,7 @@ std::string emit_factorization_source(const EmitContext& c) {
       }
       w.line("H(", k, ", ", i, ") = a;");
     }
-  }
+  });
   w.close();
   w.blank();
   // x <- L^-T x alone: with D it gives Q M^-1 Q^T = (L^-T Q^T)^T D^-1 (L^-T Q^T). A frame
@@ -72,48 +83,39 @@ std::string emit_factorization_source(const EmitContext& c) {
   // are skipped.
   w.open("void solve_lower_transpose(const Data& d, double* x)");
   w.line("const MassMatrix& L = d.mass_factor;");
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const int k = *it;
-    const auto anc = ancestors(parent, k);
-    if (anc.empty()) continue;
+  leaves_first(parent, order, [&](int k, const std::vector<int>& anc) {
+    if (anc.empty()) return;
     w.open("if (x[" + std::to_string(k) + "] != 0.0)");
     for (int i : anc) w.line("x[", i, "] -= L(", k, ", ", i, ") * x[", k, "];");
     w.close();
-  }
+  });
   w.close();
   w.blank();
   // The same for six right-hand sides at once (one 6-D contact), stored row-major: each step
   // is a six-wide update, which the compiler vectorizes.
   w.open("void solve_lower_transpose6(const Data& d, double* x)");
   w.line("const MassMatrix& L = d.mass_factor;");
-  w.line("auto axpy = [x](int to, double l, int from) {");
-  w.line("  for (int c = 0; c < 6; ++c) x[6 * to + c] -= l * x[6 * from + c];");
-  w.line("};");
+  emit_axpy6(w);
   w.line("auto nonzero = [x](int k) {");
   w.line("  const double* r = x + 6 * k;");
   w.line("  return r[0] != 0.0 || r[1] != 0.0 || r[2] != 0.0 || r[3] != 0.0 || r[4] != 0.0 ||");
   w.line("         r[5] != 0.0;");
   w.line("};");
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const int k = *it;
-    const auto anc = ancestors(parent, k);
-    if (anc.empty()) continue;
+  leaves_first(parent, order, [&](int k, const std::vector<int>& anc) {
+    if (anc.empty()) return;
     w.open("if (nonzero(" + std::to_string(k) + "))");
     for (int i : anc) w.line("axpy(", i, ", L(", k, ", ", i, "), ", k, ");");
     w.close();
-  }
+  });
   w.close();
   w.blank();
   // M^-1 on six right-hand sides at once, row-major kNumDofs x 6.
   w.open("void solve_mass_matrix6(const Data& d, double* x)");
   w.line("const MassMatrix& L = d.mass_factor;");
-  w.line("auto axpy = [x](int to, double l, int from) {");
-  w.line("  for (int c = 0; c < 6; ++c) x[6 * to + c] -= l * x[6 * from + c];");
-  w.line("};");
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const int k = *it;
-    for (int i : ancestors(parent, k)) w.line("axpy(", i, ", L(", k, ", ", i, "), ", k, ");");
-  }
+  emit_axpy6(w);
+  leaves_first(parent, order, [&](int k, const std::vector<int>& anc) {
+    for (int i : anc) w.line("axpy(", i, ", L(", k, ", ", i, "), ", k, ");");
+  });
   w.open("for (int k = 0; k < kNumDofs; ++k)");
   w.line("for (int c = 0; c < 6; ++c) x[6 * k + c] *= d.mass_factor_inv_diagonal(k);");
   w.close();
@@ -127,10 +129,9 @@ std::string emit_factorization_source(const EmitContext& c) {
   w.open("void solve_mass_matrix(const Data& d, double* x)");
   w.line("const MassMatrix& L = d.mass_factor;");
   w.line("// x <- L^-T x, leaves first");
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const int k = *it;
-    for (int i : ancestors(parent, k)) w.line("x[", i, "] -= L(", k, ", ", i, ") * x[", k, "];");
-  }
+  leaves_first(parent, order, [&](int k, const std::vector<int>& anc) {
+    for (int i : anc) w.line("x[", i, "] -= L(", k, ", ", i, ") * x[", k, "];");
+  });
   w.line("// x <- D^-1 x");
   w.line("for (int k = 0; k < kNumDofs; ++k) x[k] *= d.mass_factor_inv_diagonal(k);");
   w.line("// x <- L^-1 x, root first");

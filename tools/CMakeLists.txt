@@ -1,3 +1,8 @@
 # tools/: executables that wire a backend to the firmware, and host utilities.
 add_executable(pact_model_info model_info.cpp)
 target_link_libraries(pact_model_info PRIVATE pact_model_pact_icub pact_warnings)
+
+add_subdirectory(partner)
+if(PACT_WITH_SIM)
+  add_subdirectory(demo)
+endif()

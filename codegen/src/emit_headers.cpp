@@ -315,6 +315,14 @@ std::string emit_algorithms_header(const EmitContext& c) {
   w.line("static constexpr const auto& kJointLimits = " + c.ns() + "::kJointLimits;");
   w.line("static constexpr const auto& kJointNames = " + c.ns() + "::kJointNames;");
   w.line("static constexpr const auto& kFrameNames = " + c.ns() + "::kFrameNames;");
+  w.line("// The constant tables, for tools that build other representations (a simulated plant).");
+  w.line("static constexpr const char* kModelName = " + c.ns() + "::kModelName;");
+  w.line("static constexpr int kNumBodies = " + c.ns() + "::kNumBodies;");
+  w.line("static constexpr const auto& kBodies = " + c.ns() + "::kBodies;");
+  w.line("static constexpr const auto& kTopologicalOrder = " + c.ns() + "::kTopologicalOrder;");
+  w.line("static constexpr const auto& kFrames = " + c.ns() + "::kFrames;");
+  w.line("static constexpr const auto& kCollisions = " + c.ns() + "::kCollisions;");
+  w.line("using Shape = " + c.ns() + "::Shape;");
   const char* forwards[] = {"frame_jacobians",   "frame_biases",          "spatial_inertias",
                             "mass_matrix",       "factorize_mass_matrix", "bias_forces",
                             "gravity_forces",    "center_of_mass",        "com_jacobian",

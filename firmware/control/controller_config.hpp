@@ -29,8 +29,10 @@ struct PosturalGains {
   std::array<double, 4> arm_Nm_rad{30.0, 10.0, 10.0, 8.0};  // shoulder pitch, roll, yaw, elbow
   std::array<double, 6> leg_Nm_rad{30.0, 50.0, 30.0,
                                    60.0, 50.0, 50.0};  // hip p r y, knee, ankle p r
-  // Damping 2 sqrt(k I) for a nominal reflected inertia I per joint.
-  double nominal_inertia_kgm2 = 0.05;
+  // Damping zeta 2 sqrt(k M_jj), with M_jj the joint's own inertia this tick: critical for
+  // every joint. (One nominal inertia for all joints over-damps the feet and hands past what a
+  // 1 kHz loop can apply: k_d dt / M_jj > 2 is unstable.)
+  double damping_ratio = 1.0;
 };
 
 struct SensorLimits {                // beyond these a finite value is still impossible: a fault
@@ -61,6 +63,8 @@ struct ControllerConfig {
   // The agents face each other: the partner's left hand holds the bar at the robot's right.
   bool facing = true;
   bool bar_held = true;  // mutual hand contacts are modelled (ignored in kRobotOnly)
+  // Seated, knees and ankles take no part in the momentum task (posture only).
+  bool seated_lower_legs_posture_only = false;
 };
 
 }  // namespace pact::firmware

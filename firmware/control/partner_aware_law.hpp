@@ -23,7 +23,9 @@ struct LawGains {
   Eigen::Matrix<double, P, P> K_d = Eigen::Matrix<double, P, P>::Identity();  // V's weight
   Eigen::Matrix<double, P, P> K_p = Eigen::Matrix<double, P, P>::Identity();  // integral
   Eigen::Matrix<double, P, P> K_D = Eigen::Matrix<double, P, P>::Identity();  // damping
-  double pinv_damping = 0.07;    // lambda of the damped pseudo-inverse; 0 = exact
+  double pinv_damping = 0.07;  // lambda of the damped pseudo-inverse; 0 = exact
+  // Weight the pseudo-inverse by each joint's inertia (see compute()); false: unweighted.
+  bool inertia_weighted = true;
   double min_error_norm = 1e-9;  // below it chi~par = 0 and alpha = 0
 };
 
@@ -45,10 +47,23 @@ class PartnerAwareLaw {
 
   // tau = -pinv(Delta) (bracket + Delta tau_0) + tau_0, which is the law with N_Delta tau_0
   // written without forming the N x N projector.
+  //
+  // pinv is W^-1 Delta^T (Delta W^-1 Delta^T + lambda^2 I)^-1 with a diagonal W^-1 =
+  // `weight_inv` (each joint's own inertia, M_jj, when inertia_weighted; ones otherwise). Any
+  // right inverse keeps Delta tau = -bracket, so the Lyapunov equality holds for every W; the
+  // unweighted one (the design note's) minimizes |tau| and so drives the lightest links
+  // (feet, hands) hardest, because a torque there accelerates them most. Weighting by M_jj
+  // makes a joint's cost match its effect and leaves the task to the hips and torso.
   void compute(ControlMode mode, const LawGains<P>& g, const TaskMatrix& A, const TaskVector& b_H,
                const TaskVector& c, const TaskVector& chi_err, const TaskVector& dchi_d,
                const TaskVector& integral, const JointVector& tau_0, JointVector& tau,
                LawTerms<P>& terms) noexcept {
+    compute(mode, g, A, b_H, c, chi_err, dchi_d, integral, tau_0, JointVector::Ones(), tau, terms);
+  }
+  void compute(ControlMode mode, const LawGains<P>& g, const TaskMatrix& A, const TaskVector& b_H,
+               const TaskVector& c, const TaskVector& chi_err, const TaskVector& dchi_d,
+               const TaskVector& integral, const JointVector& tau_0, const JointVector& weight_inv,
+               JointVector& tau, LawTerms<P>& terms) noexcept {
     Delta_.noalias() = g.K_d.lazyProduct(A);
     TaskVector Lambda = g.K_p * integral;
     Lambda.noalias() += g.K_d * (c - dchi_d);
@@ -76,22 +91,24 @@ class PartnerAwareLaw {
         -chi_err.dot(g.K_D * chi_err) + std::min(0.0, terms.alpha) * terms.error_norm;
     if (mode != ControlMode::kPartnerAware) terms.dV_predicted = -chi_err.dot(g.K_D * chi_err);
 
-    // Damped pseudo-inverse Delta^T (Delta Delta^T + lambda^2 I)^-1 applied to a vector.
+    // Damped weighted pseudo-inverse W^-1 Delta^T (Delta W^-1 Delta^T + lambda^2 I)^-1.
+    WDt_.noalias() = (Delta_ * weight_inv.asDiagonal()).transpose();
     Eigen::Matrix<double, P, P> DDt;
-    DDt.noalias() = Delta_.lazyProduct(Delta_.transpose());
+    DDt.noalias() = Delta_.lazyProduct(WDt_);
     DDt.diagonal().array() += g.pinv_damping * g.pinv_damping;
     ldlt_.compute(DDt);
     TaskVector y = bracket;
     y.noalias() += Delta_ * tau_0;
     y = ldlt_.solve(y);
     tau = tau_0;
-    tau.noalias() -= Delta_.transpose() * y;
+    tau.noalias() -= WDt_ * y;
   }
 
   const TaskMatrix& Delta() const noexcept { return Delta_; }
 
  private:
   TaskMatrix Delta_;
+  Eigen::Matrix<double, N, P> WDt_;  // W^-1 Delta^T
   Eigen::LDLT<Eigen::Matrix<double, P, P>> ldlt_;
 };
 

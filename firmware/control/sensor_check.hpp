@@ -19,6 +19,7 @@ std::uint32_t check_sensors(const hal::AgentSensors<kJoints>& s, const SensorLim
   for (int j = 0; j < kJoints; ++j) {
     const hal::JointSample& x = s.joints[j];
     if (!x.valid) faults |= kFaultSensorInvalid;
+    if (x.fault_word != hal::kDeviceOk) faults |= kFaultDevice;
     if (!std::isfinite(x.position_rad) || !std::isfinite(x.velocity_rad_s) ||
         !std::isfinite(x.torque_Nm)) {
       faults |= kFaultSensorNonFinite;
@@ -35,6 +36,7 @@ std::uint32_t check_sensors(const hal::AgentSensors<kJoints>& s, const SensorLim
   if (wrenches_required) {
     for (const hal::WrenchSample& w : s.wrenches) {
       if (!w.valid) faults |= kFaultSensorInvalid;
+      if (w.fault_word != hal::kDeviceOk) faults |= kFaultDevice;
       for (int k = 0; k < 6; ++k) {
         if (!std::isfinite(w.wrench[k])) {
           faults |= kFaultSensorNonFinite;

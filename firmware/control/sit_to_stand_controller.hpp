@@ -135,12 +135,24 @@ class SitToStandController {
     JointsR tau_0;
     for (int j = 0; j < kNR; ++j) {
       const hal::JointSample& x = s.robot.joints[j];
+      const double kd =
+          2.0 * config_.postural.damping_ratio * std::sqrt(kp_(j) * dR_.mass_matrix(6 + j, 6 + j));
       tau_0(j) = dR_.gravity_forces(6 + j) + kp_(j) * (posture_(j) - x.position_rad) -
-                 kd_(j) * x.velocity_rad_s;
+                 kd * x.velocity_rad_s;
     }
-    JointsR tau;
+    JointsR tau, weight_inv = JointsR::Ones();
+    if (config_.law.inertia_weighted) weight_inv = dR_.mass_matrix.diagonal().template tail<kNR>();
+    // Seated, the shanks and feet rest on the ground, which the model does not know: torques
+    // there would push against the floor instead of moving the CoM, so they hold posture only.
+    if (config_.seated_lower_legs_posture_only && robot_contacts_ == RobotContacts::kUpperLegs) {
+      using J = typename ModelR::Joint;
+      for (J j : {J::l_knee, J::l_ankle_pitch, J::l_ankle_roll, J::r_knee, J::r_ankle_pitch,
+                  J::r_ankle_roll}) {
+        weight_inv(static_cast<int>(j)) = 0.0;
+      }
+    }
     law_.compute(config_.mode, config_.law, A, b_H, c, task_.error(), task_.desired_rate(),
-                 task_.integral(), tau_0, tau, terms_);
+                 task_.integral(), tau_0, weight_inv, tau, terms_);
 
     limited_ = 0;
     for (int j = 0; j < kNR; ++j) {
@@ -289,7 +301,6 @@ class SitToStandController {
       for (int k = 0; k < 6; ++k) set(leg[k], g.leg_Nm_rad[k]);
     }
     for (int j = 0; j < kNR; ++j) {
-      kd_(j) = 2.0 * std::sqrt(kp_(j) * g.nominal_inertia_kgm2);
       torque_limit_(j) = std::min(config_.torque_limit_Nm, ModelR::kJointLimits[j].effort_Nm);
     }
   }
@@ -376,7 +387,7 @@ class SitToStandController {
   typename CoupledDynamics<ModelH, ModelR>::RowsVector wrenches_;
   ContactSet contacts_;
   RobotContacts robot_contacts_ = RobotContacts::kUpperLegs;
-  JointsR kp_, kd_, posture_, torque_limit_;
+  JointsR kp_, posture_, torque_limit_;
   std::uint32_t faults_ = 0;
   std::uint32_t limited_ = 0;
   std::uint64_t tick_count_ = 0;

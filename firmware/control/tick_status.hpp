@@ -19,6 +19,7 @@ enum Fault : std::uint32_t {
   kFaultCommandNonFinite = 1u << 4,  // the law produced NaN: never sent
   kFaultEstimator = 1u << 5,         // the base estimate could not be formed
   kFaultExternal = 1u << 6,          // set by the caller (e-stop, a lost device, a missed deadline)
+  kFaultDevice = 1u << 7,            // a device reported a nonzero fault word
 };
 
 inline constexpr int kStatusMaxJoints = 32;

@@ -2,7 +2,7 @@
 # against its Lyapunov equality, trajectories, state machine, estimator, the tick.
 function(pact_controller_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE pact_firmware pact_test_allocation_counter
+  target_link_libraries(${name} PRIVATE pact_firmware pact_hal_fake pact_test_allocation_counter
     GTest::gtest_main pact_warnings)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS controller)
 endfunction()
@@ -13,3 +13,4 @@ pact_controller_test(sit_to_stand_test)
 pact_controller_test(base_estimator_test)
 pact_controller_test(controller_tick_test)
 pact_controller_test(allocation_counter_test)
+pact_controller_test(control_tick_test)

@@ -254,8 +254,14 @@ class LyapunovTest : public CoupledDynamicsTest {
     LyapunovCase out;
     pact::firmware::LawTerms<6> terms;
     pact::firmware::PartnerAwareLaw<6, kN> law;
-    law.compute(mode, gains_, A, b_H, c, task.error(), task.desired_rate(), task.integral(),
-                t.tau_0, out.tau_R, terms);
+    if (inertia_weighted_) {
+      const Eigen::Matrix<double, kN, 1> w = R_.d.mass_matrix.diagonal().tail<kN>();
+      law.compute(mode, gains_, A, b_H, c, task.error(), task.desired_rate(), task.integral(),
+                  t.tau_0, w, out.tau_R, terms);
+    } else {
+      law.compute(mode, gains_, A, b_H, c, task.error(), task.desired_rate(), task.integral(),
+                  t.tau_0, out.tau_R, terms);
+    }
     const KktSolution sol = kkt(H_, R_, coupled_, t.tau_H, out.tau_R);
     const Dofs dnu_R = sol.dV.tail(kNv);
     const Eigen::Matrix<double, 6, 1> dchi = R_.d.centroidal_matrix * dnu_R + R_.d.centroidal_bias;
@@ -270,6 +276,7 @@ class LyapunovTest : public CoupledDynamicsTest {
   }
   pact::firmware::LawGains<6> gains_;
   bool use_momentum_task_ = false;  // the general task path, or the closed-form one
+  bool inertia_weighted_ = false;   // pseudo-inverse weighted by the joints' inertias
 };
 
 TEST_F(LyapunovTest, PartnerAwareLawMeetsItsLyapunovEquality) {
@@ -296,6 +303,20 @@ TEST_F(LyapunovTest, ClosedFormMomentumTaskMeetsItToo) {
     const LyapunovCase c = run(ControlMode::kPartnerAware, draw());
     const double expected = -c.KD_term + std::min(0.0, c.alpha) * c.error_norm;
     EXPECT_LT(std::abs(c.dV - expected), 1e-8 * (c.KD_term + std::abs(c.alpha) * c.error_norm));
+  }
+}
+
+// Any right inverse of Delta keeps the equality: the inertia-weighted one the controller uses.
+TEST_F(LyapunovTest, InertiaWeightedLawMeetsItToo) {
+  use_momentum_task_ = true;
+  inertia_weighted_ = true;
+  for (int n = 0; n < 40; ++n) {
+    randomize(H_);
+    randomize(R_);
+    const LyapunovCase c = run(ControlMode::kPartnerAware, draw());
+    const double expected = -c.KD_term + std::min(0.0, c.alpha) * c.error_norm;
+    EXPECT_LT(std::abs(c.dV - expected), 1e-8 * (c.KD_term + std::abs(c.alpha) * c.error_norm));
+    EXPECT_LT((c.Delta * c.tau_R + c.bracket).norm(), 1e-9 * c.bracket.norm());
   }
 }
 

@@ -53,6 +53,14 @@ struct Model {
   static constexpr const auto& kJointLimits = pact::model::pact_icub::kJointLimits;
   static constexpr const auto& kJointNames = pact::model::pact_icub::kJointNames;
   static constexpr const auto& kFrameNames = pact::model::pact_icub::kFrameNames;
+  // The constant tables, for tools that build other representations (a simulated plant).
+  static constexpr const char* kModelName = pact::model::pact_icub::kModelName;
+  static constexpr int kNumBodies = pact::model::pact_icub::kNumBodies;
+  static constexpr const auto& kBodies = pact::model::pact_icub::kBodies;
+  static constexpr const auto& kTopologicalOrder = pact::model::pact_icub::kTopologicalOrder;
+  static constexpr const auto& kFrames = pact::model::pact_icub::kFrames;
+  static constexpr const auto& kCollisions = pact::model::pact_icub::kCollisions;
+  using Shape = pact::model::pact_icub::Shape;
   static void forward_kinematics(const Configuration& q, Data& d) { pact::model::pact_icub::forward_kinematics(q, d); }
   static void forward_velocities(const DofVector& nu, Data& d) { pact::model::pact_icub::forward_velocities(nu, d); }
   static void frame_jacobians(Data& d) { pact::model::pact_icub::frame_jacobians(d); }

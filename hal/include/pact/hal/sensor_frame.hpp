@@ -5,14 +5,17 @@
 #include <array>
 #include <cstdint>
 
+#include "pact/hal/device_fault.hpp"
+
 namespace pact::hal {
 
 struct JointSample {
   double position_rad = 0.0;
   double velocity_rad_s = 0.0;
-  double torque_Nm = 0.0;    // measured joint torque
-  std::uint32_t age_us = 0;  // since the board sampled it
-  bool valid = false;        // the board answered and flagged the sample good
+  double torque_Nm = 0.0;        // measured joint torque
+  std::uint32_t age_us = 0;      // since the board sampled it
+  bool valid = false;            // the board answered and flagged the sample good
+  std::uint32_t fault_word = 0;  // the drive's DeviceFault bits
 };
 
 // A 6-axis force/torque measurement: the wrench the environment or the partner applies on the
@@ -22,6 +25,7 @@ struct WrenchSample {
   std::array<double, 6> wrench{};
   std::uint32_t age_us = 0;
   bool valid = false;
+  std::uint32_t fault_word = 0;  // the sensor's DeviceFault bits
 };
 
 struct ImuSample {
@@ -30,6 +34,7 @@ struct ImuSample {
   std::array<double, 3> linear_acceleration_m_s2{};            // proper acceleration, IMU frame
   std::uint32_t age_us = 0;
   bool valid = false;
+  std::uint32_t fault_word = 0;  // the IMU's DeviceFault bits
 };
 
 // The contact sites that carry a force/torque sensor on each agent.

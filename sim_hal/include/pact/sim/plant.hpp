@@ -1,0 +1,66 @@
+// The ODE-simulated plant: both agents' rigid bodies, hinges driven by simulated joint boards,
+// the ground, the chair and the bar, and sensors as hardware gives them. The plant owns time:
+// step() advances it by one firmware period. ODE stays behind this header (pimpl), so users
+// of the plant need no ODE include.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "pact/hal/command_frame.hpp"
+#include "pact/hal/sensor_frame.hpp"
+#include "pact/sim/plant_config.hpp"
+#include "pact/sim/scene.hpp"
+
+namespace pact::sim {
+
+// Ground truth of the simulation, for tests and plots (never given to the firmware).
+struct ContactSummary {
+  int ground_contacts = 0;       // contact points with the ground this step
+  int ground_contacts_feet = 0;  // of them, on a foot body
+  int chair_contacts = 0;
+  double chair_normal_force_N = 0.0;
+  double max_slip_m_s = 0.0;  // fastest tangential velocity of a body at a ground contact
+};
+
+class Plant {
+ public:
+  // Builds the world (allowed to allocate; throws std::invalid_argument on a bad scene).
+  Plant(const Scene& scene, const PlantConfig& config);
+  ~Plant();
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+
+  // Commands for one agent's joints (as many as it has), kept until replaced.
+  void set_commands(Agent a, const hal::JointCommand* commands, int count) noexcept;
+  // One firmware period of physics.
+  void step() noexcept;
+  double time_s() const noexcept;
+  std::int64_t time_ns() const noexcept;
+
+  // The agent's sensors as of the last step (or the one before, with one_tick_delay).
+  void read(Agent a, hal::JointSample* joints, int count, hal::WrenchSample* wrenches,
+            hal::ImuSample& imu) const noexcept;
+
+  // Ground truth.
+  Eigen::Isometry3d frame_pose(Agent a, int frame) const noexcept;
+  Eigen::Isometry3d base_pose(Agent a) const noexcept;
+  Eigen::Vector3d center_of_mass_m(Agent a) const noexcept;
+  ContactSummary contacts(Agent a) const noexcept;
+  // Motor torque each board applied in the last step, N m.
+  double applied_torque_Nm(Agent a, int joint) const noexcept;
+  // Makes one board stop answering (its samples invalid, flagged lost): for fault tests.
+  void silence_joint(Agent a, int joint, bool silent) noexcept;
+
+  int num_joints(Agent a) const noexcept;
+  const Scene& scene() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pact::sim

@@ -1,0 +1,206 @@
+// The simulated plant against the generated model: the encoders it reports put the model's
+// frames where ODE has the bodies; a positive torque command turns a joint positively; the end
+// stops hold; wrench sensors see the weight the chair and the ground carry.
+#include "pact/sim/plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pact/sim/agent_model.hpp"
+#include "pact/sim/sit_to_stand_scene.hpp"
+#include "pact_icub_algorithms.hpp"
+
+namespace {
+
+using Model = pact::model::pact_icub::Model;
+namespace m = pact::model::pact_icub;
+using pact::sim::Agent;
+constexpr int kN = Model::kNumJoints;
+
+pact::sim::Scene experiment_scene() {
+  return pact::sim::make_sit_to_stand_scene(pact::sim::describe_agent<Model>(),
+                                            pact::sim::describe_agent<Model>());
+}
+
+struct Readout {
+  std::array<pact::hal::JointSample, kN> joints{};
+  std::array<pact::hal::WrenchSample, pact::hal::kNumWrenchSites> wrenches{};
+  pact::hal::ImuSample imu{};
+};
+Readout read(const pact::sim::Plant& p, Agent a) {
+  Readout r;
+  p.read(a, r.joints.data(), kN, r.wrenches.data(), r.imu);
+  return r;
+}
+
+void hold_damped(pact::sim::Plant& p, Agent a, double damping) {
+  std::array<pact::hal::JointCommand, kN> c;
+  for (auto& x : c) x = {pact::hal::JointMode::kDamping, 0.0, damping};
+  p.set_commands(a, c.data(), kN);
+}
+
+TEST(Plant, EncodersPutTheModelsFramesWhereTheBodiesAre) {
+  pact::sim::Plant plant(experiment_scene(), {});
+  hold_damped(plant, Agent::kRobot, 0.2);
+  hold_damped(plant, Agent::kPartner, 0.2);
+  for (int k = 0; k < 300; ++k) plant.step();  // let both settle and move a little
+  for (Agent a : {Agent::kRobot, Agent::kPartner}) {
+    const Readout r = read(plant, a);
+    m::Configuration q;
+    const Eigen::Isometry3d base = plant.base_pose(a);
+    q.base_rotation = base.linear();
+    q.base_position_m = base.translation();
+    for (int j = 0; j < kN; ++j) q.joint_positions_rad(j) = r.joints[j].position_rad;
+    static m::Data d;
+    m::forward_kinematics(q, d);
+    for (int f = 0; f < Model::kNumFrames; ++f) {
+      const Eigen::Isometry3d truth = plant.frame_pose(a, f);
+      // ODE's iterative solver lets hinges separate by a fraction of a millimetre; a wrong sign
+      // or offset anywhere in the chain would be off by centimetres.
+      EXPECT_LT((d.frame_position_m[f] - truth.translation()).norm(), 2e-3)
+          << Model::kFrameNames[f];
+      EXPECT_LT((d.frame_rotation[f] - truth.linear()).norm(), 1e-2) << Model::kFrameNames[f];
+    }
+  }
+}
+
+TEST(Plant, APositiveTorqueTurnsTheJointPositively) {
+  for (int sign : {-1, 1}) {
+    pact::sim::Plant plant(experiment_scene(), {});
+    hold_damped(plant, Agent::kPartner, 1.0);
+    std::array<pact::hal::JointCommand, kN> c;
+    for (auto& x : c) x = {pact::hal::JointMode::kDamping, 0.0, 1.0};
+    const int elbow = static_cast<int>(Model::Joint::l_elbow);
+    c[elbow] = {pact::hal::JointMode::kTorque, 0.0, 0.0};
+    plant.set_commands(Agent::kRobot, c.data(), kN);
+    plant.step();
+    const double v0 = read(plant, Agent::kRobot).joints[elbow].velocity_rad_s;
+    c[elbow].setpoint = sign * 10.0;
+    plant.set_commands(Agent::kRobot, c.data(), kN);
+    plant.step();
+    const double v1 = read(plant, Agent::kRobot).joints[elbow].velocity_rad_s;
+    EXPECT_GT(sign * (v1 - v0), 0.0) << "sign " << sign;
+    EXPECT_NEAR(plant.applied_torque_Nm(Agent::kRobot, elbow), sign * 10.0, 1e-12);
+  }
+}
+TEST(Plant, FootSensorsCarryTheWeightOfAStandingPositionHeldPartner) {
+  pact::sim::SceneOptions no_bar;
+  no_bar.bar = false;
+  const pact::sim::Scene scene = pact::sim::make_sit_to_stand_scene(
+      pact::sim::describe_agent<Model>(), pact::sim::describe_agent<Model>(), no_bar);
+  pact::sim::Plant plant(scene, {});
+  std::array<pact::hal::JointCommand, kN> hold;
+  for (int j = 0; j < kN; ++j)
+    hold[j] = {pact::hal::JointMode::kPosition, scene.partner.pose.joints_rad[j], 0.0};
+  plant.set_commands(Agent::kPartner, hold.data(), kN);
+  hold_damped(plant, Agent::kRobot, 1.0);
+  for (int k = 0; k < 1000; ++k) plant.step();
+  const Readout r = read(plant, Agent::kPartner);
+  double fz = 0.0;
+  for (auto site : {pact::hal::WrenchSite::kLeftFoot, pact::hal::WrenchSite::kRightFoot}) {
+    const auto& w = r.wrenches[static_cast<int>(site)].wrench;
+    const int frame = scene.partner.sites.wrench_frame[static_cast<int>(site)];
+    fz +=
+        (plant.frame_pose(Agent::kPartner, frame).linear() * Eigen::Vector3d(w[0], w[1], w[2])).z();
+  }
+  EXPECT_NEAR(fz, Model::kTotalMass_kg * 9.81, 0.03 * Model::kTotalMass_kg * 9.81);
+  // Standing, the boards' PD sags under gravity by a few degrees; it must not fall.
+  EXPECT_LT(std::acos(plant.base_pose(Agent::kPartner).linear()(2, 2)), 0.2) << "stays upright";
+  for (int j = 0; j < kN; ++j) EXPECT_NEAR(r.joints[j].position_rad, hold[j].setpoint, 0.1) << j;
+}
+
+TEST(Plant, SameInputsGiveTheSameRunBitForBit) {
+  auto run = []() {
+    pact::sim::PlantConfig c;
+    c.noise.enabled = true;
+    pact::sim::Plant plant(experiment_scene(), c);
+    hold_damped(plant, Agent::kRobot, 0.5);
+    hold_damped(plant, Agent::kPartner, 0.5);
+    for (int k = 0; k < 200; ++k) plant.step();
+    return read(plant, Agent::kRobot);
+  };
+  const Readout a = run(), b = run();
+  for (int j = 0; j < kN; ++j) {
+    EXPECT_EQ(a.joints[j].position_rad, b.joints[j].position_rad);
+    EXPECT_EQ(a.joints[j].torque_Nm, b.joints[j].torque_Nm);
+  }
+  for (int s = 0; s < pact::hal::kNumWrenchSites; ++s)
+    EXPECT_EQ(a.wrenches[s].wrench, b.wrenches[s].wrench);
+}
+
+TEST(Plant, NoiseIsThereOnlyWhenAskedForAndDelayShowsTheLastTick) {
+  pact::sim::PlantConfig quiet, noisy, delayed;
+  noisy.noise.enabled = true;
+  delayed.one_tick_delay = true;
+  pact::sim::Plant a(experiment_scene(), quiet), b(experiment_scene(), noisy),
+      c(experiment_scene(), delayed);
+  for (auto* p : {&a, &b, &c}) {
+    hold_damped(*p, Agent::kRobot, 0.5);
+    hold_damped(*p, Agent::kPartner, 0.5);
+  }
+  Readout previous;
+  for (int k = 0; k < 50; ++k) {
+    previous = read(a, Agent::kRobot);
+    for (auto* p : {&a, &b, &c}) p->step();
+  }
+  const Readout ra = read(a, Agent::kRobot), rb = read(b, Agent::kRobot),
+                rc = read(c, Agent::kRobot);
+  double diff = 0.0;
+  for (int j = 0; j < kN; ++j) {
+    diff = std::max(diff, std::abs(ra.joints[j].position_rad - rb.joints[j].position_rad));
+    EXPECT_EQ(rc.joints[j].position_rad, previous.joints[j].position_rad) << "delayed by one tick";
+    EXPECT_EQ(rc.joints[j].age_us, 1000u);
+    EXPECT_EQ(ra.joints[j].age_us, 0u);
+  }
+  EXPECT_GT(diff, 1e-5);
+  EXPECT_LT(diff, 5e-3);
+}
+
+TEST(Plant, ASilencedBoardReportsItselfLostAndStopsDriving) {
+  pact::sim::Plant plant(experiment_scene(), {});
+  hold_damped(plant, Agent::kPartner, 0.5);
+  std::array<pact::hal::JointCommand, kN> c;
+  for (auto& x : c) x = {pact::hal::JointMode::kTorque, 5.0, 0.0};
+  plant.set_commands(Agent::kRobot, c.data(), kN);
+  plant.silence_joint(Agent::kRobot, 3, true);
+  plant.step();
+  const Readout r = read(plant, Agent::kRobot);
+  EXPECT_FALSE(r.joints[3].valid);
+  EXPECT_EQ(r.joints[3].fault_word, pact::hal::kDeviceLost);
+  EXPECT_TRUE(r.joints[4].valid);
+  EXPECT_EQ(plant.applied_torque_Nm(Agent::kRobot, 4), 5.0);
+  EXPECT_NE(plant.applied_torque_Nm(Agent::kRobot, 3), 5.0);
+}
+
+TEST(Scene, TheRobotSitsOnTheChairWithFlatSolesAndThePartnerHoldsTheBar) {
+  const pact::sim::Scene s = experiment_scene();
+  for (const char* sole : {"l_sole", "r_sole"}) {
+    const Eigen::Isometry3d T = pact::sim::start_pose(s, Agent::kRobot, sole);
+    EXPECT_NEAR(T.linear()(2, 2), 1.0, 1e-9) << sole;
+  }
+  EXPECT_NEAR(s.chair_center_m.z() * 2.0, s.chair_size_m.z(), 1e-12);  // standing on the ground
+  ASSERT_EQ(s.grasps.size(), 2u);
+  for (const auto& g : s.grasps) {
+    const Eigen::Vector3d r =
+        pact::sim::start_pose(s, Agent::kRobot, s.robot.model.frames[g.robot_frame].name)
+            .translation();
+    const Eigen::Vector3d h =
+        pact::sim::start_pose(s, Agent::kPartner, s.partner.model.frames[g.partner_frame].name)
+            .translation();
+    EXPECT_LT((r - h).norm(), 1e-3) << "the partner's hand is on the robot's";
+  }
+}
+
+TEST(Scene, AModelWithoutTheExperimentsFramesIsRefusedByName) {
+  pact::sim::AgentModel broken = pact::sim::describe_agent<Model>();
+  broken.frames.pop_back();  // r_hand_contact
+  try {
+    pact::sim::make_sit_to_stand_scene(pact::sim::describe_agent<Model>(), broken);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("r_hand_contact"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace

@@ -1,0 +1,135 @@
+#include "demo_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "pact_icub_algorithms.hpp"
+
+namespace pact::demo {
+
+namespace {
+constexpr int kN = model::pact_icub::kNumJoints;
+constexpr double kRadToDeg = 180.0 / M_PI;
+}  // namespace
+
+bool write_csv(const RunSummary& run, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return false;
+  std::fprintf(f,
+               "time_s,state,faults,com_x_m,com_y_m,com_z_m,com_des_x_m,com_des_y_m,com_des_z_m,"
+               "lin_mom_x_kgm_s,lin_mom_y_kgm_s,lin_mom_z_kgm_s,ang_mom_x_kgm2_s,ang_mom_y_kgm2_s,"
+               "ang_mom_z_kgm2_s,lin_mom_des_x_kgm_s,lin_mom_des_y_kgm_s,lin_mom_des_z_kgm_s,"
+               "alpha,V,l_hand_fx_N,r_hand_fx_N,l_foot_fz_N,r_foot_fz_N,chair_fz_N,base_tilt_rad");
+  for (int j = 0; j < kN; ++j)
+    std::fprintf(f, ",tau_robot_%s_Nm", model::pact_icub::kJointNames[j]);
+  for (int j = 0; j < kN; ++j)
+    std::fprintf(f, ",tau_partner_%s_Nm", model::pact_icub::kJointNames[j]);
+  std::fprintf(f, "\n");
+  for (const TickRecord& t : run.records) {
+    std::fprintf(f, "%.3f,%d,%u", t.time_s, t.state, t.faults);
+    for (double v : t.com_m) std::fprintf(f, ",%.6f", v);
+    for (double v : t.com_desired_m) std::fprintf(f, ",%.6f", v);
+    for (double v : t.momentum) std::fprintf(f, ",%.6f", v);
+    for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.6f", t.momentum_desired[i]);
+    std::fprintf(f, ",%.6g,%.6g,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f", t.alpha, t.V, t.hand_force_x_N[0],
+                 t.hand_force_x_N[1], t.foot_force_z_N[0], t.foot_force_z_N[1], t.chair_force_N,
+                 t.base_tilt_rad);
+    for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.robot_torque_Nm[j]);
+    for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_torque_Nm[j]);
+    std::fprintf(f, "\n");
+  }
+  return std::fclose(f) == 0;
+}
+
+void print_summary(const RunOptions& o, const RunSummary& r, const std::string& out_dir) {
+  std::printf("sit-to-stand, %s controller, %s partner, %.1f s simulated%s%s\n", to_string(o.mode),
+              partner::to_string(o.partner), o.duration_s, o.sensor_noise ? ", sensor noise" : "",
+              o.robot_mass_error > 0.0 ? ", model mass error" : "");
+  std::printf("  states reached:");
+  for (const StateEntry& e : r.states) std::printf("  %d at %.3f s", e.state, e.time_s);
+  std::printf("\n  %s", r.stood_up ? "stood up" : "did NOT stand up");
+  if (r.time_to_stand_s >= 0.0)
+    std::printf(" (CoM height within 2 cm at %.2f s)", r.time_to_stand_s);
+  std::printf("\n  final CoM height %.4f m, reference %.4f m (error %+.1f mm)\n",
+              r.final_com_height_m, r.final_com_height_ref_m,
+              1e3 * (r.final_com_height_m - r.final_com_height_ref_m));
+  std::printf("  base tilt: max %.1f deg, final %.1f deg\n", r.max_base_tilt_rad * kRadToDeg,
+              r.final_base_tilt_rad * kRadToDeg);
+  std::printf("  RMS CoM error per state (mm):");
+  for (int s = 0; s < 4; ++s) std::printf("  %d: %.1f", s + 1, 1e3 * r.rms_com_error_m[s]);
+  std::printf(
+      "\n  torque: peak %.1f N m, integral of |tau|^2 %.0f N^2 m^2 s, over limit %.2g N m\n",
+      r.peak_torque_Nm, r.torque_effort_Nm2s, std::max(0.0, r.max_torque_over_limit_Nm));
+  std::printf("  alpha < 0 in %.0f %% of states 2-3; mean V decay rate there %.2f 1/s\n",
+              100.0 * r.alpha_negative_fraction_23, r.V_decay_rate_23_1_s);
+  std::printf(
+      "  peak hand x-force %.1f N; at the end %d ground contacts, %s; max foot slip %.3f m/s\n",
+      r.peak_hand_force_N, r.final_ground_contacts,
+      r.final_feet_only ? "feet only" : "NOT feet only", r.max_foot_slip_m_s);
+  if (r.faults != 0) {
+    std::printf("  safe state from %.3f s, fault bits 0x%x:", r.first_fault_s, r.faults);
+    const char* names[] = {
+        "not-initialized",    "sensor-non-finite", "sensor-invalid", "sensor-out-of-range",
+        "command-non-finite", "estimator",         "external",       "device"};
+    for (int b = 0; b < 8; ++b) {
+      if (r.faults & (1u << b)) std::printf(" %s", names[b]);
+    }
+    std::printf("\n");
+  }
+  std::printf("  real-time factor %.1f (%.1f s wall for %.1f s simulated)\n", r.real_time_factor,
+              r.wall_time_s, o.duration_s);
+  if (!out_dir.empty()) std::printf("  files in %s/: sit_to_stand.csv, *.png\n", out_dir.c_str());
+}
+
+int run_demo(const RunOptions& given, const std::string& out_dir) {
+  RunOptions o = given;
+  o.progress = true;
+  o.keep_records = true;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "pact demo: cannot create %s: %s\n", out_dir.c_str(),
+                 ec.message().c_str());
+    return 1;
+  }
+  const RunSummary r = run_sit_to_stand(o);
+  const std::string csv = out_dir + "/sit_to_stand.csv";
+  if (!write_csv(r, csv)) {
+    std::fprintf(stderr, "pact demo: cannot write %s\n", csv.c_str());
+    return 1;
+  }
+  print_summary(o, r, out_dir);
+  return 0;  // the run completed and its files are written, whatever the robot did
+}
+
+int run_comparison(const RunOptions& base) {
+  using firmware::ControlMode;
+  using partner::PartnerMode;
+  std::printf("%-14s %-9s %-6s %8s %12s %9s %9s %9s\n", "controller", "partner", "stood", "t_stand",
+              "effort", "V_decay", "alpha<0", "hand_pk");
+  std::printf("%-14s %-9s %-6s %8s %12s %9s %9s %9s\n", "", "", "", "s", "N^2m^2s", "1/s", "st.2-3",
+              "N");
+  for (ControlMode m :
+       {ControlMode::kPartnerAware, ControlMode::kCancel, ControlMode::kRobotOnly}) {
+    for (PartnerMode p : {PartnerMode::kHelping, PartnerMode::kPassive, PartnerMode::kOpposing}) {
+      RunOptions o = base;
+      o.mode = m;
+      o.partner = p;
+      o.keep_records = false;
+      o.progress = false;
+      const RunSummary r = run_sit_to_stand(o);
+      char t_stand[16] = "-";
+      if (r.stood_up && r.time_to_stand_s >= 0.0)
+        std::snprintf(t_stand, sizeof t_stand, "%.2f", r.time_to_stand_s);
+      std::printf("%-14s %-9s %-6s %8s %12.0f %9.2f %8.0f%% %9.1f\n", to_string(m),
+                  partner::to_string(p), r.stood_up ? "yes" : "no", t_stand, r.torque_effort_Nm2s,
+                  r.V_decay_rate_23_1_s, 100.0 * r.alpha_negative_fraction_23, r.peak_hand_force_N);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+}  // namespace pact::demo

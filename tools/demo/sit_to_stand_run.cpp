@@ -1,0 +1,236 @@
+// The lockstep loop of one simulated run: read the HAL, let the partner's driver and the
+// robot's controller write their commands, sleep until the next tick (which steps the plant).
+#include "sit_to_stand_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "control/sit_to_stand_controller.hpp"
+#include "pact/sim/agent_model.hpp"
+#include "pact/sim/plant.hpp"
+#include "pact/sim/sim_backend.hpp"
+#include "pact/sim/sit_to_stand_scene.hpp"
+#include "pact_icub_algorithms.hpp"
+
+namespace pact::demo {
+
+namespace {
+
+using Model = model::pact_icub::Model;
+using Controller = firmware::SitToStandController<Model, Model>;
+constexpr int kN = Model::kNumJoints;
+using firmware::ControlMode;
+
+double tilt_of(const Eigen::Isometry3d& T) {
+  return std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0));
+}
+
+void summarize(const RunOptions& o, const sim::Plant& plant, RunSummary& r,
+               const std::vector<TickRecord>& rec) {
+  const double dt = 1e-3;
+  int last_state = 0;
+  std::array<double, 4> err2{};
+  std::array<int, 4> count{};
+  int ticks23 = 0, alpha_neg = 0, rate_n = 0;
+  double rate_sum = 0.0;
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    const TickRecord& t = rec[k];
+    if (t.state != last_state) {
+      r.states.push_back({t.state, t.time_s});
+      last_state = t.state;
+    }
+    if (t.state >= 1 && t.state <= 4) {
+      double e2 = 0.0;
+      for (int i = 0; i < 3; ++i) e2 += std::pow(t.com_m[i] - t.com_desired_m[i], 2);
+      err2[t.state - 1] += e2;
+      ++count[t.state - 1];
+    }
+    double tau2 = 0.0;
+    for (int j = 0; j < kN; ++j) {
+      const double tau = t.robot_torque_Nm[j];
+      tau2 += tau * tau;
+      r.peak_torque_Nm = std::max(r.peak_torque_Nm, std::abs(tau));
+      r.max_torque_over_limit_Nm =
+          std::max(r.max_torque_over_limit_Nm, std::abs(tau) - Model::kJointLimits[j].effort_Nm);
+    }
+    r.torque_effort_Nm2s += tau2 * dt;
+    if (t.state == 2 || t.state == 3) {
+      ++ticks23;
+      alpha_neg += t.alpha < 0.0 ? 1 : 0;
+      if (k + 1 < rec.size() && t.V > 1e-9) {
+        rate_sum += -(rec[k + 1].V - t.V) / (dt * t.V);
+        ++rate_n;
+      }
+    }
+    for (double f : t.hand_force_x_N)
+      r.peak_hand_force_N = std::max(r.peak_hand_force_N, std::abs(f));
+    r.max_base_tilt_rad = std::max(r.max_base_tilt_rad, t.base_tilt_rad);
+  }
+  for (int s = 0; s < 4; ++s) {
+    r.rms_com_error_m[s] = count[s] > 0 ? std::sqrt(err2[s] / count[s]) : 0.0;
+  }
+  r.alpha_negative_fraction_23 = ticks23 > 0 ? static_cast<double>(alpha_neg) / ticks23 : 0.0;
+  r.V_decay_rate_23_1_s = rate_n > 0 ? rate_sum / rate_n : 0.0;
+  if (!rec.empty()) {
+    const TickRecord& end = rec.back();
+    r.final_com_height_m = end.com_m[2];
+    r.final_com_height_ref_m = end.com_desired_m[2];
+    r.final_base_tilt_rad = end.base_tilt_rad;
+    r.faults = end.faults;
+    const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
+    r.final_ground_contacts = c.ground_contacts;
+    r.final_feet_only = c.ground_contacts > 0 && c.ground_contacts == c.ground_contacts_feet &&
+                        c.chair_contacts == 0;
+    r.stood_up =
+        end.state == 4 && end.faults == 0 && std::abs(end.com_m[2] - end.com_desired_m[2]) < 0.02;
+    double t4 = -1.0;
+    for (const StateEntry& e : r.states) {
+      if (e.state == 4) t4 = e.time_s;
+    }
+    if (t4 >= 0.0) {
+      for (const TickRecord& t : rec) {
+        if (t.time_s >= t4 && std::abs(t.com_m[2] - end.com_desired_m[2]) < 0.02) {
+          r.time_to_stand_s = t.time_s;
+          break;
+        }
+      }
+    }
+  }
+  (void)o;
+}
+
+}  // namespace
+
+RunSummary run_sit_to_stand(const RunOptions& o) {
+  sim::SceneOptions so;
+  so.robot_mass_error = o.robot_mass_error;
+  so.bar = o.bar;
+  const sim::Scene scene =
+      sim::make_sit_to_stand_scene(sim::describe_agent<Model>(), sim::describe_agent<Model>(), so);
+  sim::PlantConfig pc;
+  pc.noise.enabled = o.sensor_noise;
+  pc.one_tick_delay = o.one_tick_delay;
+  sim::Plant plant(scene, pc);
+  sim::SimBackend<kN, kN> backend(plant);
+  if (backend.start() != hal::Status::kOk) {
+    std::fprintf(stderr, "pact demo: the simulated backend refused to start\n");
+    return {};
+  }
+
+  firmware::ControllerConfig cc;
+  cc.mode = o.mode;
+  cc.bar_held = o.bar;
+  const Eigen::Isometry3d ra = sim::start_pose(scene, sim::Agent::kRobot, "l_upper_leg_contact");
+  const Eigen::Isometry3d pa = sim::start_pose(scene, sim::Agent::kPartner, "l_sole");
+  cc.robot_anchor_R = ra.linear();
+  cc.robot_anchor_p_m = ra.translation();
+  cc.partner_anchor_R = pa.linear();
+  cc.partner_anchor_p_m = pa.translation();
+  auto controller = std::make_unique<Controller>(cc);
+  partner::PartnerDriverConfig dc;
+  dc.mode = o.partner;
+  partner::PartnerDriver<Model> driver(dc);
+
+  auto sensors = std::make_unique<Controller::Sensors>();
+  Controller::Commands robot_cmd{};
+  hal::CommandFrame<kN> partner_cmd{};
+  firmware::TickStatus status{};
+  backend.read(*sensors);
+  driver.start(sensors->partner);
+  const bool ready = controller->init(*sensors);
+
+  RunSummary summary;
+  std::vector<TickRecord> records;
+  const auto ticks = static_cast<std::int64_t>(std::llround(o.duration_s / pc.period_s));
+  records.reserve(static_cast<std::size_t>(ticks));
+  const std::int64_t period_ns = std::llround(pc.period_s * 1e9);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const int site_hands[2] = {static_cast<int>(hal::WrenchSite::kLeftHand),
+                             static_cast<int>(hal::WrenchSite::kRightHand)};
+  const int site_feet[2] = {static_cast<int>(hal::WrenchSite::kLeftFoot),
+                            static_cast<int>(hal::WrenchSite::kRightFoot)};
+  for (std::int64_t k = 0; k < ticks; ++k) {
+    backend.read(*sensors);
+    driver.command(sensors->time_s, partner_cmd);
+    backend.write_partner(partner_cmd);
+    if (!ready) controller->raise_fault(firmware::kFaultNotInitialized);
+    controller->tick(*sensors, robot_cmd, status);
+    backend.write_robot(robot_cmd);
+
+    if (status.faults != 0 && summary.first_fault_s < 0.0) summary.first_fault_s = sensors->time_s;
+    TickRecord t{};
+    t.time_s = sensors->time_s;
+    t.state = static_cast<int>(status.state);
+    t.faults = status.faults;
+    const Eigen::Vector3d com = plant.center_of_mass_m(sim::Agent::kRobot);  // ground truth
+    t.com_m = {com.x(), com.y(), com.z()};
+    t.com_desired_m = status.com_desired_m;
+    for (int i = 0; i < 6; ++i) {
+      t.momentum[i] = status.chi[i];
+      t.momentum_desired[i] = status.chi_desired[i];
+    }
+    t.alpha = status.alpha;
+    t.V = status.V;
+    for (int j = 0; j < kN; ++j) {
+      t.robot_torque_Nm[j] = status.torque_command_Nm[j];
+      t.partner_torque_Nm[j] = plant.applied_torque_Nm(sim::Agent::kPartner, j);
+    }
+    const auto& frames = scene.robot.sites.wrench_frame;
+    for (int s = 0; s < 2; ++s) {
+      const auto& w = sensors->robot.wrenches[site_hands[s]].wrench;
+      t.hand_force_x_N[s] = (plant.frame_pose(sim::Agent::kRobot, frames[site_hands[s]]).linear() *
+                             Eigen::Vector3d(w[0], w[1], w[2]))
+                                .x();
+      const auto& f = sensors->robot.wrenches[site_feet[s]].wrench;
+      t.foot_force_z_N[s] = (plant.frame_pose(sim::Agent::kRobot, frames[site_feet[s]]).linear() *
+                             Eigen::Vector3d(f[0], f[1], f[2]))
+                                .z();
+    }
+    const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
+    t.chair_force_N = c.chair_normal_force_N;
+    t.base_tilt_rad = tilt_of(plant.base_pose(sim::Agent::kRobot));
+    if (t.state >= 3)
+      summary.max_foot_slip_m_s = std::max(summary.max_foot_slip_m_s, c.max_slip_m_s);
+    records.push_back(t);
+
+    if (o.progress && k % 500 == 0) {
+      std::fprintf(stderr, "\r  t = %5.1f s  state %d  CoM z %.3f m (ref %.3f)  alpha %+7.2f  ",
+                   t.time_s, t.state, t.com_m[2], t.com_desired_m[2], t.alpha);
+    }
+    backend.clock().sleep_until_ns((k + 1) * period_ns);
+  }
+  if (o.progress) std::fprintf(stderr, "\n");
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.real_time_factor = summary.wall_time_s > 0.0 ? o.duration_s / summary.wall_time_s : 0.0;
+  summarize(o, plant, summary, records);
+  if (o.keep_records) summary.records = std::move(records);
+  return summary;
+}
+
+const char* to_string(ControlMode m) {
+  switch (m) {
+    case ControlMode::kPartnerAware:
+      return "partner_aware";
+    case ControlMode::kCancel:
+      return "cancel";
+    case ControlMode::kRobotOnly:
+      return "robot_only";
+  }
+  return "?";
+}
+
+bool parse_control_mode(const std::string& s, ControlMode& out) {
+  for (ControlMode m :
+       {ControlMode::kPartnerAware, ControlMode::kCancel, ControlMode::kRobotOnly}) {
+    if (s == to_string(m)) {
+      out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace pact::demo

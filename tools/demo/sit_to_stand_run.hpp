@@ -1,0 +1,79 @@
+// One simulated sit-to-stand: the firmware's controller and the partner's driver on the ODE
+// plant through the HAL, tick by tick in lockstep, with a per-tick record and a summary. The
+// demo, the comparison table and the `sim` tests all run this.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "control/partner_aware_law.hpp"
+#include "partner/partner_driver.hpp"
+
+namespace pact::demo {
+
+struct RunOptions {
+  firmware::ControlMode mode = firmware::ControlMode::kPartnerAware;
+  partner::PartnerMode partner = partner::PartnerMode::kHelping;
+  double duration_s = 20.0;
+  double robot_mass_error = 0.0;  // the plant's links differ from the controller's model
+  bool sensor_noise = false;
+  bool one_tick_delay = false;
+  bool bar = true;  // false: no bar, the partner stands apart (and is not modelled as coupled)
+  bool keep_records = true;
+  bool progress = false;  // a progress line on stderr
+};
+
+// One tick, as logged and plotted.
+struct TickRecord {
+  double time_s;
+  int state;
+  std::uint32_t faults;
+  std::array<double, 3> com_m, com_desired_m;
+  std::array<double, 6> momentum, momentum_desired;
+  double alpha, V;
+  std::array<double, 32> robot_torque_Nm;
+  std::array<double, 32> partner_torque_Nm;
+  std::array<double, 2> hand_force_x_N;  // world x-force on each robot hand, as measured
+  std::array<double, 2> foot_force_z_N;
+  double chair_force_N;
+  double base_tilt_rad;
+};
+
+struct StateEntry {
+  int state;
+  double time_s;
+};
+
+struct RunSummary {
+  std::vector<StateEntry> states;  // entry times, state 1 at 0
+  bool stood_up = false;           // reached state 4 and held it to the end without a fault
+  double time_to_stand_s = -1.0;   // entry of state 4 plus its CoM move
+  double final_com_height_m = 0.0;
+  double final_com_height_ref_m = 0.0;
+  double max_base_tilt_rad = 0.0;
+  double final_base_tilt_rad = 0.0;
+  std::array<double, 4> rms_com_error_m{};  // per state, 3-D
+  double peak_torque_Nm = 0.0;
+  double torque_effort_Nm2s = 0.0;          // integral of |tau|^2
+  double max_torque_over_limit_Nm = 0.0;    // commanded beyond the effort limit (should be 0)
+  double alpha_negative_fraction_23 = 0.0;  // of ticks in states 2-3
+  double V_decay_rate_23_1_s = 0.0;         // mean of -dV/dt / V over states 2-3
+  double peak_hand_force_N = 0.0;
+  bool final_feet_only = false;  // at the end only the feet touch the ground (and not the chair)
+  int final_ground_contacts = 0;
+  double max_foot_slip_m_s = 0.0;  // from state 3 on
+  std::uint32_t faults = 0;        // latched at the end
+  double first_fault_s = -1.0;     // when the safe state was entered, -1 if never
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  std::vector<TickRecord> records;
+};
+
+RunSummary run_sit_to_stand(const RunOptions& options);
+
+const char* to_string(firmware::ControlMode m);
+bool parse_control_mode(const std::string& s, firmware::ControlMode& out);
+
+}  // namespace pact::demo

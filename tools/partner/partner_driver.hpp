@@ -1,0 +1,90 @@
+// The partner's driver: a user program, not part of the robot's controller, that commands the
+// partner's joints through the HAL in position mode, as the paper's position-controlled iCub
+// was. It holds the posture it finds at start, then after a delay moves torso pitch, shoulder
+// pitch and elbows along minimum-jerk references: pulling the robot up (helping), staying
+// put (passive), or pushing it back into the chair (opposing).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstring>
+
+#include "pact/hal/command_frame.hpp"
+#include "pact/hal/sensor_frame.hpp"
+#include "trajectory/min_jerk.hpp"
+
+namespace pact::partner {
+
+enum class PartnerMode { kHelping, kPassive, kOpposing };
+
+inline const char* to_string(PartnerMode m) {
+  switch (m) {
+    case PartnerMode::kHelping:
+      return "helping";
+    case PartnerMode::kPassive:
+      return "passive";
+    case PartnerMode::kOpposing:
+      return "opposing";
+  }
+  return "?";
+}
+
+inline bool parse_partner_mode(const char* s, PartnerMode& out) {
+  for (PartnerMode m : {PartnerMode::kHelping, PartnerMode::kPassive, PartnerMode::kOpposing}) {
+    if (std::strcmp(s, to_string(m)) == 0) {
+      out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+struct PartnerDriverConfig {
+  PartnerMode mode = PartnerMode::kHelping;
+  double start_s = 2.0;     // the pull starts after 2 s (design note)
+  double duration_s = 2.0;  // and settles in 2 s
+  // Joint offsets of the helping pull (rad); opposing uses the opposite signs. Torso pitch
+  // back, shoulders pitched down and back, elbows bent: the hands come toward the partner.
+  double torso_pitch_rad = -0.20;
+  double shoulder_pitch_rad = 0.35;
+  double elbow_rad = 0.35;
+};
+
+template <typename Model>
+class PartnerDriver {
+ public:
+  static constexpr int kJoints = Model::kNumJoints;
+  using Vector = Eigen::Matrix<double, kJoints, 1>;
+
+  explicit PartnerDriver(const PartnerDriverConfig& config) : config_(config) {}
+
+  // The posture measured at start is the one held; the move is planned from it.
+  void start(const hal::AgentSensors<kJoints>& partner) {
+    Vector q0;
+    for (int j = 0; j < kJoints; ++j) q0(j) = partner.joints[j].position_rad;
+    Vector target = q0;
+    const double sign = config_.mode == PartnerMode::kHelping    ? 1.0
+                        : config_.mode == PartnerMode::kOpposing ? -1.0
+                                                                 : 0.0;
+    using J = typename Model::Joint;
+    target(static_cast<int>(J::torso_pitch)) += sign * config_.torso_pitch_rad;
+    for (J j : {J::l_shoulder_pitch, J::r_shoulder_pitch}) {
+      target(static_cast<int>(j)) += sign * config_.shoulder_pitch_rad;
+    }
+    for (J j : {J::l_elbow, J::r_elbow}) target(static_cast<int>(j)) += sign * config_.elbow_rad;
+    reference_.start(q0, target, config_.start_s, config_.duration_s);
+  }
+
+  void command(double t_s, hal::CommandFrame<kJoints>& out) const {
+    const auto ref = reference_.sample(t_s);
+    for (int j = 0; j < kJoints; ++j)
+      out.joints[j] = {hal::JointMode::kPosition, ref.position(j), 0.0};
+  }
+
+  const PartnerDriverConfig& config() const { return config_; }
+
+ private:
+  PartnerDriverConfig config_;
+  firmware::MinJerk<kJoints> reference_;
+};
+
+}  // namespace pact::partner

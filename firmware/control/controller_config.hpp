@@ -43,6 +43,11 @@ struct SensorLimits {                // beyond these a finite value is still imp
   double moment_Nm = 500.0;
 };
 
+// Where a sole's centre of pressure may lie, in its sole frame (design note, section 5).
+struct CopBox {
+  double x_min = -0.05, x_max = 0.05, y_min = -0.045, y_max = 0.05;
+};
+
 struct ControllerConfig {
   double period_s = 0.001;
   ControlMode mode = ControlMode::kPartnerAware;
@@ -50,6 +55,10 @@ struct ControllerConfig {
   MomentumTaskConfig momentum{};
   SitToStandConfig sit_to_stand{};
   PosturalGains postural{};
+  double posture_transition_s = 1.0;  // min-jerk time from one state's posture to the next
+  // On the feet, saturate the ankles at the torque the sole can react within cop_box_m.
+  bool cop_guard = true;
+  CopBox cop_box_m{};
   double torque_limit_Nm = 60.0;       // saturation; the model's effort limit if lower
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
   SensorLimits sensor_limits{};

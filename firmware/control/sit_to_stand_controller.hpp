@@ -76,7 +76,10 @@ class SitToStandController {
     machine_.reset(s.time_s);
     com_reference_.hold(dR_.com_position_m);
     task_.reset(ModelR::kTotalMass_kg, dR_.com_position_m, dR_.com_position_m);
-    set_posture(machine_.parameters().posture_rad);
+    JointsR measured;
+    for (int j = 0; j < kNR; ++j) measured(j) = s.robot.joints[j].position_rad;
+    posture_reference_.hold(measured);  // from where the robot is, so nothing jumps
+    set_posture(machine_.parameters().posture_rad, s.time_s);
     last_time_s_ = s.time_s;
     return true;
   }
@@ -132,16 +135,23 @@ class SitToStandController {
     coupled_.robot_momentum_task(A, b_H, c);
 
     // Postural torque for the null space: PD toward the state's posture plus gravity.
+    const JointsR posture = posture_reference_.sample(s.time_s).position;
     JointsR tau_0;
     for (int j = 0; j < kNR; ++j) {
       const hal::JointSample& x = s.robot.joints[j];
       const double kd =
           2.0 * config_.postural.damping_ratio * std::sqrt(kp_(j) * dR_.mass_matrix(6 + j, 6 + j));
-      tau_0(j) = dR_.gravity_forces(6 + j) + kp_(j) * (posture_(j) - x.position_rad) -
+      tau_0(j) = dR_.gravity_forces(6 + j) + kp_(j) * (posture(j) - x.position_rad) -
                  kd * x.velocity_rad_s;
     }
     JointsR tau, weight_inv = JointsR::Ones();
-    if (config_.law.inertia_weighted) weight_inv = dR_.mass_matrix.diagonal().template tail<kNR>();
+    if (config_.law.inertia_weighted && robot_contacts_ == RobotContacts::kUpperLegs) {
+      // Normalized to a mean of 1, so that the pseudo-inverse's damping keeps the scale it has
+      // unweighted (the joints' inertias are 1e-3 to 1 kg m^2: unscaled, lambda would swamp
+      // the task and leave a steady CoM error).
+      weight_inv = dR_.mass_matrix.diagonal().template tail<kNR>();
+      weight_inv *= static_cast<double>(kNR) / weight_inv.sum();
+    }
     // Seated, the shanks and feet rest on the ground, which the model does not know: torques
     // there would push against the floor instead of moving the CoM, so they hold posture only.
     if (config_.seated_lower_legs_posture_only && robot_contacts_ == RobotContacts::kUpperLegs) {
@@ -154,21 +164,44 @@ class SitToStandController {
     law_.compute(config_.mode, config_.law, A, b_H, c, task_.error(), task_.desired_rate(),
                  task_.integral(), tau_0, weight_inv, tau, terms_);
 
+    JointsR limit = torque_limit_;
+    if (config_.cop_guard && robot_contacts_ == RobotContacts::kFeet) limit_ankles_to_cop(s, limit);
     limited_ = 0;
     for (int j = 0; j < kNR; ++j) {
       if (!std::isfinite(tau(j))) {
         faults_ |= kFaultCommandNonFinite;
         return;
       }
-      const double limit = torque_limit_(j);
-      if (std::abs(tau(j)) > limit) {
-        tau(j) = std::copysign(limit, tau(j));
+      const double limit_j = limit(j);
+      if (std::abs(tau(j)) > limit_j) {
+        tau(j) = std::copysign(limit_j, tau(j));
         limited_ |= 1u << j;
       }
       cmd.joints[j] = {hal::JointMode::kTorque, tau(j), 0.0};
     }
     // The wrenches the commanded (saturated) torques produce, for the status.
     coupled_.contact_wrenches(tau, wrenches_);
+  }
+
+  // On the feet, an ankle torque beyond what the sole can react (its normal force times the
+  // distance from the ankle to the edge of the CoP box) tips the foot over its edge: the
+  // paper's law has no such limit, so the ankles are saturated there.
+  void limit_ankles_to_cop(const Sensors& s, JointsR& limit) const noexcept {
+    using FR = typename ModelR::FrameId;
+    using J = typename ModelR::Joint;
+    const struct {
+      hal::WrenchSite site;
+      FR frame;
+      J pitch, roll;
+    } feet[2] = {{hal::WrenchSite::kLeftFoot, FR::l_sole, J::l_ankle_pitch, J::l_ankle_roll},
+                 {hal::WrenchSite::kRightFoot, FR::r_sole, J::r_ankle_pitch, J::r_ankle_roll}};
+    const CopBox& box = config_.cop_box_m;
+    for (const auto& f : feet) {
+      const double fz = std::max(0.0, world_force(s.robot.wrench(f.site), f.frame).z());
+      const int p = static_cast<int>(f.pitch), r = static_cast<int>(f.roll);
+      limit(p) = std::min(limit(p), fz * std::min(-box.x_min, box.x_max));
+      limit(r) = std::min(limit(r), fz * std::min(-box.y_min, box.y_max));
+    }
   }
 
   bool estimate_ok(const Sensors& s, bool wrenches) noexcept {
@@ -245,7 +278,7 @@ class SitToStandController {
       set_robot_contacts(RobotContacts::kFeet);
       robot_estimator_.reanchor(FR::l_sole, dR_);
     }
-    set_posture(p.posture_rad);
+    set_posture(p.posture_rad, s.time_s);
     const auto now = com_reference_.sample(s.time_s);
     com_reference_.start(now.position, dR_.com_position_m + p.com_delta_m, s.time_s,
                          p.com_duration_s);
@@ -305,10 +338,12 @@ class SitToStandController {
     }
   }
 
-  void set_posture(const PostureReference& p) noexcept {
+  // A new postural reference, reached along a minimum-jerk move from the current one: a step
+  // of up to 0.9 rad (the knees from state 2 to 3) would put kp * 0.9 on them at once.
+  void set_posture(const PostureReference& p, double t_s) noexcept {
     using J = typename ModelR::Joint;
-    posture_.setZero();
-    auto set = [&](J j, double v) { posture_(static_cast<int>(j)) = v; };
+    JointsR target = JointsR::Zero();
+    auto set = [&](J j, double v) { target(static_cast<int>(j)) = v; };
     set(J::torso_pitch, p.torso_pitch);
     for (const auto& [sp, sr, sy, el] :
          {std::array<J, 4>{J::l_shoulder_pitch, J::l_shoulder_roll, J::l_shoulder_yaw, J::l_elbow},
@@ -327,6 +362,8 @@ class SitToStandController {
       set(kn, p.knee);
       set(ap, p.ankle_pitch);
     }
+    const JointsR from = posture_reference_.sample(t_s).position;
+    posture_reference_.start(from, target, t_s, config_.posture_transition_s);
   }
 
   void safe_commands(Commands& cmd) const noexcept {
@@ -387,7 +424,8 @@ class SitToStandController {
   typename CoupledDynamics<ModelH, ModelR>::RowsVector wrenches_;
   ContactSet contacts_;
   RobotContacts robot_contacts_ = RobotContacts::kUpperLegs;
-  JointsR kp_, posture_, torque_limit_;
+  MinJerk<kNR> posture_reference_;
+  JointsR kp_, torque_limit_;
   std::uint32_t faults_ = 0;
   std::uint32_t limited_ = 0;
   std::uint64_t tick_count_ = 0;

@@ -90,6 +90,9 @@ void Plant::Impl::accumulate_wrenches(bool last_substep) noexcept {
     } else if (r.other == GeomInfo::kChair) {
       ++c.chair_contacts;
       c.chair_normal_force_N += f[2];
+      dVector3 v;
+      dBodyGetPointVel(s.bodies[r.body], r.point_m.x(), r.point_m.y(), r.point_m.z(), v);
+      c.max_chair_slip_m_s = std::max(c.max_chair_slip_m_s, std::hypot(v[0], v[1]));
     }
   }
   for (AgentSim& s : agents) {

@@ -1,7 +1,7 @@
 // The firmware's controller on the simulated plant, through the HAL, in lockstep. What holds
-// today: seated balancing with the bar held (also with model and sensor errors), and the
-// helping partner's pull detected at the right time. The full stand-up does not yet succeed
-// (see docs/simulation.md), so it is not asserted here.
+// today: seated balancing with the bar held (also with model and sensor errors), the helping
+// partner's pull detected at the right time and the robot loading its feet. The full stand-up
+// does not yet succeed (see docs/simulation.md), so it is not asserted here.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,15 +41,25 @@ TEST(SitToStandSim, BalancesSeatedWithFivePercentMassErrorAndSensorNoise) {
   expect_balanced_seated(pact::demo::run_sit_to_stand(o));
 }
 
+// The pull ramps from 2 s to 4 s; state 1 may end only after 3 s, once both hands feel 10 N.
 TEST(SitToStandSim, TheHelpingPullStartsTheCoMMoveAfterThreeSeconds) {
   RunOptions o;
-  o.duration_s = 3.4;
+  o.duration_s = 4.0;
   const RunSummary r = pact::demo::run_sit_to_stand(o);
   ASSERT_GE(r.states.size(), 2u);
   EXPECT_EQ(r.states[1].state, 2);
   EXPECT_GT(r.states[1].time_s, 3.0);
-  EXPECT_LT(r.states[1].time_s, 3.4);
+  EXPECT_LT(r.states[1].time_s, 4.0);
   EXPECT_GT(r.peak_hand_force_N, 10.0);
+}
+
+TEST(SitToStandSim, WithHelpTheFeetTakeTheWeightAndStateThreeStarts) {
+  RunOptions o;
+  o.duration_s = 6.0;
+  const RunSummary r = pact::demo::run_sit_to_stand(o);
+  ASSERT_GE(r.states.size(), 3u);
+  EXPECT_EQ(r.states[2].state, 3);
+  EXPECT_GE(r.states[2].time_s - r.states[1].time_s, 1.5);  // the state's minimum time
 }
 
 TEST(SitToStandSim, APassivePartnerNeverTriggersTheMove) {

@@ -56,7 +56,7 @@ void summarize(const RunOptions& o, const sim::Plant& plant, RunSummary& r,
           std::max(r.max_torque_over_limit_Nm, std::abs(tau) - Model::kJointLimits[j].effort_Nm);
     }
     r.torque_effort_Nm2s += tau2 * dt;
-    if (t.state == 2 || t.state == 3) {
+    if ((t.state == 2 || t.state == 3) && t.faults == 0) {  // under control, not the safe state
       ++ticks23;
       alpha_neg += t.alpha < 0.0 ? 1 : 0;
       if (k + 1 < rec.size() && t.V > 1e-9) {
@@ -191,8 +191,11 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
     t.chair_force_N = c.chair_normal_force_N;
     t.base_tilt_rad = tilt_of(plant.base_pose(sim::Agent::kRobot));
-    if (t.state >= 3)
+    if (t.state >= 3) {
       summary.max_foot_slip_m_s = std::max(summary.max_foot_slip_m_s, c.max_slip_m_s);
+    } else if (t.time_s > 0.5) {  // after the first settling on the seat
+      summary.max_seat_slip_m_s = std::max(summary.max_seat_slip_m_s, c.max_chair_slip_m_s);
+    }
     records.push_back(t);
 
     if (o.progress && k % 500 == 0) {

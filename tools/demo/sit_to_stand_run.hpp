@@ -64,6 +64,7 @@ struct RunSummary {
   bool final_feet_only = false;  // at the end only the feet touch the ground (and not the chair)
   int final_ground_contacts = 0;
   double max_foot_slip_m_s = 0.0;  // from state 3 on
+  double max_seat_slip_m_s = 0.0;  // thighs on the chair, states 1-2, after 0.5 s
   std::uint32_t faults = 0;        // latched at the end
   double first_fault_s = -1.0;     // when the safe state was entered, -1 if never
   double wall_time_s = 0.0;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstring>
 
 #include "pact/hal/command_frame.hpp"
@@ -44,9 +45,9 @@ struct PartnerDriverConfig {
   double duration_s = 2.0;  // and settles in 2 s
   // Joint offsets of the helping pull (rad); opposing uses the opposite signs. Torso pitch
   // back, shoulders pitched down and back, elbows bent: the hands come toward the partner.
-  double torso_pitch_rad = -0.20;
+  double torso_pitch_rad = -0.35;
   double shoulder_pitch_rad = 0.35;
-  double elbow_rad = 0.35;
+  double elbow_rad = 0.60;
 };
 
 template <typename Model>
@@ -71,6 +72,13 @@ class PartnerDriver {
       target(static_cast<int>(j)) += sign * config_.shoulder_pitch_rad;
     }
     for (J j : {J::l_elbow, J::r_elbow}) target(static_cast<int>(j)) += sign * config_.elbow_rad;
+    // A driver never asks a joint past its end stops.
+    for (int j = 0; j < kJoints; ++j) {
+      const auto& l = Model::kJointLimits[j];
+      const double lo = std::min(q0(j), l.lower_rad + kLimitMargin_rad);
+      const double hi = std::max(q0(j), l.upper_rad - kLimitMargin_rad);
+      target(j) = std::clamp(target(j), lo, hi);
+    }
     reference_.start(q0, target, config_.start_s, config_.duration_s);
   }
 
@@ -83,6 +91,7 @@ class PartnerDriver {
   const PartnerDriverConfig& config() const { return config_; }
 
  private:
+  static constexpr double kLimitMargin_rad = 0.05;
   PartnerDriverConfig config_;
   firmware::MinJerk<kJoints> reference_;
 };

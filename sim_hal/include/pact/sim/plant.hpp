@@ -23,7 +23,8 @@ struct ContactSummary {
   int ground_contacts_feet = 0;  // of them, on a foot body
   int chair_contacts = 0;
   double chair_normal_force_N = 0.0;
-  double max_slip_m_s = 0.0;  // fastest tangential velocity of a body at a ground contact
+  double max_slip_m_s = 0.0;        // fastest tangential velocity of a body at a ground contact
+  double max_chair_slip_m_s = 0.0;  // the same at a chair contact
 };
 
 class Plant {

@@ -72,8 +72,6 @@ struct ControllerConfig {
   // The agents face each other: the partner's left hand holds the bar at the robot's right.
   bool facing = true;
   bool bar_held = true;  // mutual hand contacts are modelled (ignored in kRobotOnly)
-  // Seated, knees and ankles take no part in the momentum task (posture only).
-  bool seated_lower_legs_posture_only = false;
 };
 
 }  // namespace pact::firmware

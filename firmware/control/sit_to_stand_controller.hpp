@@ -152,15 +152,6 @@ class SitToStandController {
       weight_inv = dR_.mass_matrix.diagonal().template tail<kNR>();
       weight_inv *= static_cast<double>(kNR) / weight_inv.sum();
     }
-    // Seated, the shanks and feet rest on the ground, which the model does not know: torques
-    // there would push against the floor instead of moving the CoM, so they hold posture only.
-    if (config_.seated_lower_legs_posture_only && robot_contacts_ == RobotContacts::kUpperLegs) {
-      using J = typename ModelR::Joint;
-      for (J j : {J::l_knee, J::l_ankle_pitch, J::l_ankle_roll, J::r_knee, J::r_ankle_pitch,
-                  J::r_ankle_roll}) {
-        weight_inv(static_cast<int>(j)) = 0.0;
-      }
-    }
     law_.compute(config_.mode, config_.law, A, b_H, c, task_.error(), task_.desired_rate(),
                  task_.integral(), tau_0, weight_inv, tau, terms_);
 
@@ -338,7 +329,7 @@ class SitToStandController {
     }
   }
 
-  // A new postural reference, reached along a minimum-jerk move from the current one: a step
+  // The next postural reference, reached along a minimum-jerk move from the current one: a step
   // of up to 0.9 rad (the knees from state 2 to 3) would put kp * 0.9 on them at once.
   void set_posture(const PostureReference& p, double t_s) noexcept {
     using J = typename ModelR::Joint;

@@ -24,7 +24,10 @@ pact_model_test(test_model_pact_icub pact_model_pact_icub pact::model::pact_icub
 # It lives in ../shared beside the checkout; a user's clone has none, and the test then skips.
 set(PACT_ICUB_URDF "${PROJECT_SOURCE_DIR}/../shared/models/icub/iCubGenova04.urdf"
     CACHE FILEPATH "The iCubGenova04 URDF the generator is tested on")
-if(EXISTS "${PACT_ICUB_URDF}")
+# Its generated code compiles for minutes under the sanitizers; tools/pact test runs it in the
+# Release build and skips it in the sanitizer build (PACT_TEST_LARGE_MODELS=OFF).
+option(PACT_TEST_LARGE_MODELS "Generate, build and test the iCubGenova04 model" ON)
+if(PACT_TEST_LARGE_MODELS AND EXISTS "${PACT_ICUB_URDF}")
   set(out ${CMAKE_CURRENT_BINARY_DIR}/icub_genova04)
   set(names model.hpp data.hpp algorithms.hpp kinematics.cpp dynamics.cpp factorization.cpp
       centroidal.cpp)
@@ -41,7 +44,12 @@ if(EXISTS "${PACT_ICUB_URDF}")
 else()
   add_executable(test_model_icub_genova04 skipped_icub_test.cpp)
   target_link_libraries(test_model_icub_genova04 PRIVATE GTest::gtest_main pact_warnings)
-  target_compile_definitions(test_model_icub_genova04 PRIVATE PACT_ICUB_URDF="${PACT_ICUB_URDF}")
+  if(PACT_TEST_LARGE_MODELS)
+    set(reason "iCubGenova04 URDF not found at ${PACT_ICUB_URDF} (it comes with ../shared; set -DPACT_ICUB_URDF=... to point at a copy)")
+  else()
+    set(reason "large models are tested in the Release build only (PACT_TEST_LARGE_MODELS=OFF)")
+  endif()
+  target_compile_definitions(test_model_icub_genova04 PRIVATE PACT_ICUB_SKIP_REASON="${reason}")
   gtest_discover_tests(test_model_icub_genova04 TEST_PREFIX "test_model_icub_genova04." PROPERTIES LABELS codegen)
 endif()
 

@@ -1,7 +1,7 @@
-// Stands in for the iCubGenova04 generator test when the URDF is not beside the checkout.
+// Stands in for the iCubGenova04 generator test when the URDF is not beside the checkout, or
+// in builds that leave large models out.
 #include <gtest/gtest.h>
 
 TEST(GeneratedModel, IcubGenova04) {
-  GTEST_SKIP() << "iCubGenova04 URDF not found at " << PACT_ICUB_URDF
-               << " (it comes with ../shared; set -DPACT_ICUB_URDF=... to point at a copy)";
+  GTEST_SKIP() << PACT_ICUB_SKIP_REASON;
 }

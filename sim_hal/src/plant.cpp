@@ -45,7 +45,6 @@ void check_scene(const AgentSetup& a, const char* who) {
 
 void Plant::Impl::build_agent(AgentSim& s, const AgentSetup& setup, int index) {
   s.setup = &setup;
-  s.index = index;
   const AgentModel& m = setup.model;
   const std::vector<Eigen::Isometry3d> T = body_poses(m, setup.pose);
   const int nb = static_cast<int>(m.bodies.size());

@@ -43,7 +43,6 @@ struct AgentSamples {
 
 struct AgentSim {
   const AgentSetup* setup = nullptr;
-  int index = 0;
   std::vector<dBodyID> bodies;
   std::vector<Eigen::Vector3d> com_local;  // body CoM in the body frame
   std::vector<dJointID> hinges;            // joint j moves body j + 1

@@ -274,6 +274,24 @@ class LyapunovTest : public CoupledDynamicsTest {
     out.bracket = terms.bracket;
     return out;
   }
+  // One random state of both agents and one draw of the task, through the law in `mode`.
+  LyapunovCase random_case(ControlMode mode) {
+    randomize(H_);
+    randomize(R_);
+    return run(mode, draw());
+  }
+  // dV = -chi~^T K_D chi~ + min(0, alpha)|chi~| over 40 random cases (and, if asked, the torque
+  // in the affine set Delta tau = -bracket).
+  void expect_partner_aware_equality(bool check_affine_set) {
+    for (int n = 0; n < 40; ++n) {
+      const LyapunovCase c = random_case(ControlMode::kPartnerAware);
+      const double expected = -c.KD_term + std::min(0.0, c.alpha) * c.error_norm;
+      EXPECT_LT(std::abs(c.dV - expected), 1e-8 * (c.KD_term + std::abs(c.alpha) * c.error_norm));
+      if (check_affine_set) {
+        EXPECT_LT((c.Delta * c.tau_R + c.bracket).norm(), 1e-9 * c.bracket.norm());
+      }
+    }
+  }
   pact::firmware::LawGains<6> gains_;
   bool use_momentum_task_ = false;  // the general task path, or the closed-form one
   bool inertia_weighted_ = false;   // pseudo-inverse weighted by the joints' inertias
@@ -297,27 +315,14 @@ TEST_F(LyapunovTest, PartnerAwareLawMeetsItsLyapunovEquality) {
 
 TEST_F(LyapunovTest, ClosedFormMomentumTaskMeetsItToo) {
   use_momentum_task_ = true;
-  for (int n = 0; n < 40; ++n) {
-    randomize(H_);
-    randomize(R_);
-    const LyapunovCase c = run(ControlMode::kPartnerAware, draw());
-    const double expected = -c.KD_term + std::min(0.0, c.alpha) * c.error_norm;
-    EXPECT_LT(std::abs(c.dV - expected), 1e-8 * (c.KD_term + std::abs(c.alpha) * c.error_norm));
-  }
+  expect_partner_aware_equality(false);
 }
 
 // Any right inverse of Delta keeps the equality: the inertia-weighted one the controller uses.
 TEST_F(LyapunovTest, InertiaWeightedLawMeetsItToo) {
   use_momentum_task_ = true;
   inertia_weighted_ = true;
-  for (int n = 0; n < 40; ++n) {
-    randomize(H_);
-    randomize(R_);
-    const LyapunovCase c = run(ControlMode::kPartnerAware, draw());
-    const double expected = -c.KD_term + std::min(0.0, c.alpha) * c.error_norm;
-    EXPECT_LT(std::abs(c.dV - expected), 1e-8 * (c.KD_term + std::abs(c.alpha) * c.error_norm));
-    EXPECT_LT((c.Delta * c.tau_R + c.bracket).norm(), 1e-9 * c.bracket.norm());
-  }
+  expect_partner_aware_equality(true);
 }
 
 TEST_F(LyapunovTest, CancelModeGivesTheNominalDecay) {

@@ -27,8 +27,7 @@ double tilt_of(const Eigen::Isometry3d& T) {
   return std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0));
 }
 
-void summarize(const RunOptions& o, const sim::Plant& plant, RunSummary& r,
-               const std::vector<TickRecord>& rec) {
+void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRecord>& rec) {
   const double dt = 1e-3;
   int last_state = 0;
   std::array<double, 4> err2{};
@@ -98,7 +97,6 @@ void summarize(const RunOptions& o, const sim::Plant& plant, RunSummary& r,
       }
     }
   }
-  (void)o;
 }
 
 }  // namespace
@@ -208,7 +206,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.real_time_factor = summary.wall_time_s > 0.0 ? o.duration_s / summary.wall_time_s : 0.0;
-  summarize(o, plant, summary, records);
+  summarize(plant, summary, records);
   if (o.keep_records) summary.records = std::move(records);
   return summary;
 }

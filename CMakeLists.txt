@@ -6,11 +6,19 @@ project(pact VERSION 0.1.0 LANGUAGES CXX)
 # Every layer is its own target; links are PRIVATE unless a public header needs the dependency,
 # so a wrong include is a compile error, not a review comment.
 
-option(PACT_WITH_SIM "Build the ODE-simulated plant (sim_hal/) and the demo" ON)
-option(PACT_WITH_HOST_TOOLS "Build host tools that need urdfdom (codegen/)" ON)
+# A cross build (tools/cross/) is the robot PC's firmware and its tests: no ODE, no urdfdom,
+# no benchmarks unless asked for.
+if(CMAKE_CROSSCOMPILING)
+  set(pact_host_default OFF)
+else()
+  set(pact_host_default ON)
+endif()
+option(PACT_WITH_SIM "Build the ODE-simulated plant (sim_hal/) and the demo" ${pact_host_default})
+option(PACT_WITH_HOST_TOOLS "Build host tools that need urdfdom (codegen/)" ${pact_host_default})
 option(PACT_WITH_TESTS "Build the tests" ON)
-option(PACT_WITH_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PACT_WITH_BENCHMARKS "Build the Google Benchmark programs" ${pact_host_default})
 option(PACT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PACT_FUZZ "Build only the libFuzzer targets (clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,6 +44,11 @@ target_compile_options(pact_warnings INTERFACE -Wall -Wextra -Werror -Wdouble-pr
 add_library(pact_firmware_flags INTERFACE)
 target_compile_options(pact_firmware_flags INTERFACE -fno-exceptions -fno-rtti)
 target_link_libraries(pact_firmware_flags INTERFACE pact_warnings)
+
+if(PACT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(hal)
 add_subdirectory(firmware)

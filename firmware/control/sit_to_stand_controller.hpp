@@ -393,12 +393,31 @@ class SitToStandController {
       st.contact_wrenches[k] = k < wrenches_.size() ? wrenches_(k) : 0.0;
     }
     st.dropped_pivots = coupled_.dropped_pivots();
+    fill_measured_forces(s, st);
     st.num_joints = kNR;
     for (int j = 0; j < kNR; ++j) {
       st.torque_command_Nm[j] =
           cmd.joints[j].mode == hal::JointMode::kTorque ? cmd.joints[j].setpoint : 0.0;
     }
     st.transitions = static_cast<std::uint32_t>(machine_.log().count());
+  }
+
+  void fill_measured_forces(const Sensors& s, TickStatus& st) const noexcept {
+    using FR = typename ModelR::FrameId;
+    using hal::WrenchSite;
+    const Eigen::Vector3d hands[2] = {
+        world_force(s.robot.wrench(WrenchSite::kLeftHand), FR::l_hand_contact),
+        world_force(s.robot.wrench(WrenchSite::kRightHand), FR::r_hand_contact)};
+    for (int h = 0; h < 2; ++h) {
+      for (int k = 0; k < 3; ++k) st.hand_force_world_N[h][k] = hands[h](k);
+    }
+    st.foot_force_z_world_N = {world_force(s.robot.wrench(WrenchSite::kLeftFoot), FR::l_sole).z(),
+                               world_force(s.robot.wrench(WrenchSite::kRightFoot), FR::r_sole).z()};
+    st.seat_force_z_world_N =
+        world_force(s.robot.wrench(WrenchSite::kLeftUpperLeg), FR::l_upper_leg_contact).z() +
+        world_force(s.robot.wrench(WrenchSite::kRightUpperLeg), FR::r_upper_leg_contact).z();
+    const double cos_tilt = robot_estimator_.configuration().base_rotation(2, 2);
+    st.base_tilt_rad = std::acos(std::clamp(cos_tilt, -1.0, 1.0));
   }
 
   ControllerConfig config_;

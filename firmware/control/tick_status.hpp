@@ -20,6 +20,9 @@ enum Fault : std::uint32_t {
   kFaultEstimator = 1u << 5,         // the base estimate could not be formed
   kFaultExternal = 1u << 6,          // set by the caller (e-stop, a lost device, a missed deadline)
   kFaultDevice = 1u << 7,            // a device reported a nonzero fault word
+  kFaultOverrun = 1u << 8,           // the loop missed its deadline too many ticks in a row
+  kFaultStopped = 1u << 9,           // the operator stopped control (start re-enables)
+  kFaultEStop = 1u << 10,            // the operator's emergency stop (only reset re-enables)
 };
 
 inline constexpr int kStatusMaxJoints = 32;
@@ -46,6 +49,12 @@ struct TickStatus {
   std::array<ContactKind, kMaxContacts> contact_kinds{};
   std::array<double, kMaxConstraintRows> contact_wrenches{};  // f*, 6 per contact, world axes
   int dropped_pivots = 0;                                     // rank lost by Gamma this tick
+
+  // Measured contact forces in world axes (the estimated frames), for logs and operators.
+  std::array<std::array<double, 3>, 2> hand_force_world_N{};  // left, right hand
+  std::array<double, 2> foot_force_z_world_N{};               // left, right sole
+  double seat_force_z_world_N = 0.0;                          // both upper legs
+  double base_tilt_rad = 0.0;  // angle between the estimated base z axis and the world's
 
   int num_joints = 0;
   std::array<double, kStatusMaxJoints> torque_command_Nm{};

@@ -124,14 +124,18 @@ TEST(BaseEstimator, AgreesWithTrueBasePoseAndFiniteDifferencesAlongAMotion) {
          worst_rate_vs_estimate = 0.0, largest_rate = 0.0;
   for (int k = 0; k < 400; ++k) {
     const double t = k * kTick_s;
-    ASSERT_TRUE(estimator.update(trajectory.s(t), trajectory.ds(t), d));
+    // Evaluated once: two inlined evaluations may round differently where the compiler fuses
+    // multiply-adds (aarch64), and the estimator must pass on exactly what it was given.
+    const auto s = trajectory.s(t);
+    const auto ds = trajectory.ds(t);
+    ASSERT_TRUE(estimator.update(s, ds, d));
     const model::Configuration& q = estimator.configuration();
     const DofVector& nu = estimator.velocity();
-    EXPECT_EQ(q.joint_positions_rad, trajectory.s(t));
-    EXPECT_EQ(nu.tail<kNumJoints>(), trajectory.ds(t));
+    EXPECT_EQ(q.joint_positions_rad, s);
+    EXPECT_EQ(nu.tail<kNumJoints>(), ds);
 
     const model::Configuration truth =
-        true_configuration(trajectory.s(t), anchor, kWorldRThigh, kWorldPThigh, scratch);
+        true_configuration(s, anchor, kWorldRThigh, kWorldPThigh, scratch);
     worst_position = std::max(worst_position, (q.base_position_m - truth.base_position_m).norm());
     worst_rotation =
         std::max(worst_rotation, rotation_error_rad(q.base_rotation, truth.base_rotation));

@@ -8,8 +8,14 @@ namespace {
 
 std::atomic<std::size_t> g_allocations{0};
 std::atomic<int> g_counting{0};
+// Per thread: the real-time loop's own allocations, while other threads (logger, operator
+// socket) allocate as they like.
+thread_local std::size_t t_allocations = 0;
+thread_local std::size_t t_paused_allocations = 0;
+thread_local bool t_paused = false;
 
 [[maybe_unused]] void note_allocation() {
+  ++(t_paused ? t_paused_allocations : t_allocations);
   if (g_counting.load(std::memory_order_relaxed) > 0) {
     g_allocations.fetch_add(1, std::memory_order_relaxed);
   }
@@ -109,6 +115,25 @@ AllocationCounter::~AllocationCounter() {
 }
 std::size_t AllocationCounter::count() const {
   return g_allocations.load() - start_;
+}
+
+}  // namespace pact::test
+
+namespace pact::test {
+
+ThreadAllocationCounter::ThreadAllocationCounter()
+    : start_(t_allocations), paused_start_(t_paused_allocations) {}
+std::size_t ThreadAllocationCounter::count() const {
+  return t_allocations - start_;
+}
+std::size_t ThreadAllocationCounter::paused_count() const {
+  return t_paused_allocations - paused_start_;
+}
+void ThreadAllocationCounter::pause() {
+  t_paused = true;
+}
+void ThreadAllocationCounter::resume() {
+  t_paused = false;
 }
 
 }  // namespace pact::test

@@ -19,4 +19,20 @@ class AllocationCounter {
   std::size_t start_;
 };
 
+// Counts only the allocations of the thread that constructs it, from then on (call count() on
+// that thread too). Between pause() and resume() this thread's allocations are counted apart
+// (paused_count): work that is not the code under test, such as a simulated plant's physics.
+class ThreadAllocationCounter {
+ public:
+  ThreadAllocationCounter();
+  std::size_t count() const;
+  std::size_t paused_count() const;
+  static void pause();
+  static void resume();
+
+ private:
+  std::size_t start_;
+  std::size_t paused_start_;
+};
+
 }  // namespace pact::test

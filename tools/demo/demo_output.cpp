@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "control/fault_names.hpp"
 #include "pact_icub_algorithms.hpp"
 
 namespace pact::demo {
@@ -72,11 +73,8 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
       r.max_seat_slip_m_s, r.max_foot_slip_m_s);
   if (r.faults != 0) {
     std::printf("  safe state from %.3f s, fault bits 0x%x:", r.first_fault_s, r.faults);
-    const char* names[] = {
-        "not-initialized",    "sensor-non-finite", "sensor-invalid", "sensor-out-of-range",
-        "command-non-finite", "estimator",         "external",       "device"};
-    for (int b = 0; b < 8; ++b) {
-      if (r.faults & (1u << b)) std::printf(" %s", names[b]);
+    for (int b = 0; b < firmware::kNumFaultBits; ++b) {
+      if (r.faults & (1u << b)) std::printf(" %s", firmware::fault_name(b));
     }
     std::printf("\n");
   }

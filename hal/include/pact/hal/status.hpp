@@ -14,6 +14,7 @@ enum class Status : std::uint16_t {
   kDeviceFault = 4,
   kDeadlineMissed = 5,
   kSingularConstraints = 6,
+  kOsError = 7,  // a system call the backend depends on failed
 };
 
 }  // namespace pact::hal

@@ -1,0 +1,58 @@
+// The firmware executable's configuration: which HAL backend, the loop's rate and real-time
+// settings, logging, the operator socket, and the backends' own keys. A plain `key = value`
+// text, `#` comments; parse_runtime_config() is a pure function (no I/O), so it can be tested and
+// fuzzed, and every error names the file, the line and the key.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace pact::firmware {
+
+enum class BackendKind : std::uint8_t { kSim, kSocketCan };
+
+struct RealtimeSettings {
+  int priority = 0;         // SCHED_FIFO 1..99; 0: leave the scheduler alone
+  int cpu = -1;             // pin the loop thread to this CPU; -1: don't
+  bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE)
+  std::uint32_t prefault_stack_bytes = 256 * 1024;  // touched once so the tick never faults it in
+};
+
+struct SimBackendSettings {
+  std::string partner = "helping";  // the partner driver's mode: helping, passive, opposing
+  double mass_error = 0.0;          // fraction, plant side
+  bool noise = false;
+  bool one_tick_delay = false;
+  bool lockstep = false;  // true: the plant's clock (as fast as it computes); false: wall clock
+};
+
+struct RuntimeConfig {
+  BackendKind backend = BackendKind::kSim;
+  double period_s = 0.001;
+  std::uint32_t max_consecutive_overruns = 10;  // 0: overruns are counted, never a fault
+  RealtimeSettings realtime;
+  std::string controller_mode = "partner_aware";   // partner_aware, cancel, robot_only
+  bool autostart = false;                          // enable control at once (else: operator start)
+  double duration_s = 0.0;                         // stop after this long; 0: until shutdown
+  std::string log_path;                            // binary log; empty: no log
+  std::uint32_t log_decimation = 1;                // log every n-th tick
+  std::string operator_socket = "/tmp/pact.sock";  // empty: no operator socket
+  SimBackendSettings sim;
+};
+
+struct ConfigError {
+  int line = 0;  // 1-based; 0 for the whole file
+  std::string key;
+  std::string message;  // "<file>:<line>: key '<key>': <what is wrong>"
+};
+
+// Starts from `config` as given (defaults) and applies every line. Returns false on the first
+// error, with `error` filled; `config` is then partly applied and must not be used.
+bool parse_runtime_config(std::string_view text, std::string_view file_name, RuntimeConfig& config,
+                          ConfigError& error);
+
+// The keys the parser knows, one per line with its meaning, for --help and the docs.
+const char* runtime_config_keys();
+
+}  // namespace pact::firmware

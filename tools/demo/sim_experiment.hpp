@@ -1,0 +1,32 @@
+// The sit-to-stand experiment in simulation, as one description: the scene, the plant's
+// settings, the controller's configuration (with each agent's start anchor from the scene) and
+// the partner driver's. The demo's lockstep run and the firmware executable's sim backend
+// both start from here, so they run the same experiment.
+#pragma once
+
+#include "control/controller_config.hpp"
+#include "pact/sim/plant_config.hpp"
+#include "pact/sim/scene.hpp"
+#include "partner/partner_driver.hpp"
+
+namespace pact::demo {
+
+struct ExperimentOptions {
+  firmware::ControlMode mode = firmware::ControlMode::kPartnerAware;
+  partner::PartnerMode partner = partner::PartnerMode::kHelping;
+  double robot_mass_error = 0.0;  // the plant's links differ from the controller's model
+  bool sensor_noise = false;
+  bool one_tick_delay = false;
+  bool bar = true;
+};
+
+struct SimExperiment {
+  sim::Scene scene;
+  sim::PlantConfig plant;
+  firmware::ControllerConfig controller;
+  partner::PartnerDriverConfig partner;
+};
+
+SimExperiment make_sim_experiment(const ExperimentOptions& options);
+
+}  // namespace pact::demo

@@ -1,0 +1,10 @@
+# The CAN protocol as pure code (label: can): message round trips, malformed frames, the bus
+# map and its load.
+function(pact_can_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE pact_canopen GTest::gtest_main pact_warnings)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS can)
+endfunction()
+
+pact_can_test(messages_test)
+pact_can_test(bus_map_test)

@@ -1,0 +1,15 @@
+# libFuzzer targets (clang; tools/pact fuzz): the CAN frame decoder, pactd's configuration and
+# the CAN bus map. Seed corpora are in corpus/<target>/. Each target compiles only the parser
+# it fuzzes, so the fuzz build does not build the model.
+function(pact_fuzz_target name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endfunction()
+
+pact_fuzz_target(fuzz_can_decode ${PROJECT_SOURCE_DIR}/hal/socketcan/src/messages.cpp)
+target_include_directories(fuzz_can_decode PRIVATE ${PROJECT_SOURCE_DIR}/hal/socketcan/include)
+pact_fuzz_target(fuzz_bus_map ${PROJECT_SOURCE_DIR}/hal/socketcan/src/bus_map.cpp)
+target_include_directories(fuzz_bus_map PRIVATE ${PROJECT_SOURCE_DIR}/hal/socketcan/include)
+pact_fuzz_target(fuzz_runtime_config ${PROJECT_SOURCE_DIR}/firmware/runtime/runtime_config.cpp)
+target_include_directories(fuzz_runtime_config PRIVATE ${PROJECT_SOURCE_DIR}/firmware)

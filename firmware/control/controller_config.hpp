@@ -56,6 +56,10 @@ struct ControllerConfig {
   SitToStandConfig sit_to_stand{};
   PosturalGains postural{};
   double posture_transition_s = 1.0;  // min-jerk time from one state's posture to the next
+  // Weight of the angular-momentum rows of the task in state 2 (0: not regulated there). Held
+  // at zero while the CoM moves forward, the centroidal angular momentum allows only
+  // counter-rotations (pelvis forward, chest back) and the CoM stayed 10 cm behind its target.
+  double lean_angular_weight = 0.0;
   // On the feet, saturate the ankles at the torque the sole can react within cop_box_m.
   bool cop_guard = true;
   CopBox cop_box_m{};

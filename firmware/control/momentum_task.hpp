@@ -25,6 +25,9 @@ class MomentumTask {
     angular_integral_.setZero();
   }
 
+  // The angular part of the integral starts again from zero (the rows were not regulated).
+  void clear_angular_integral() noexcept { angular_integral_.setZero(); }
+
   // chi: measured centroidal momentum; the CoM reference with its first two derivatives.
   void update(double dt_s, const Vector6& chi, const Eigen::Vector3d& com_m,
               const Eigen::Vector3d& com_d_m, const Eigen::Vector3d& dcom_d_m_s,

@@ -75,7 +75,9 @@ struct SitToStandConfig {
   // reference implementation's, the design note gives none) and uses state 2's posture.
   std::array<StateParameters, kNumSitToStandStates> states = {{
       {Eigen::Vector3d(0.0, 0.0, 0.0), 1.0, RobotContacts::kUpperLegs, kMoveComForwardPosture_rad},
-      {Eigen::Vector3d(0.1167, 0.0, 0.0), 0.5, RobotContacts::kUpperLegs,
+      // 1.5 s, not the note's 0.5 s: the seat's friction (1/3) cannot give the 90 N a 0.5 s move
+      // of 11.7 cm needs at its peak; the state lasts at least 1.5 s anyway.
+      {Eigen::Vector3d(0.1167, 0.0, 0.0), 1.5, RobotContacts::kUpperLegs,
        kMoveComForwardPosture_rad},
       {Eigen::Vector3d(0.005, 0.0, 0.0), 0.5, RobotContacts::kFeet, kTransferToFeetPosture_rad},
       {Eigen::Vector3d(0.03, -0.01, 0.22), 2.0, RobotContacts::kFeet, kLiftPosture_rad},

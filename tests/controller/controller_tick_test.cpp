@@ -142,7 +142,7 @@ TEST_F(ControllerTick, ImpossibleOrInvalidSamplesFault) {
 
 TEST_F(ControllerTick, AHandPullStartsTheCoMMove) {
   Sensors s = seated_frame(0.0);
-  for (int k = 1; k <= 3500; ++k) {
+  for (int k = 1; k <= 4500; ++k) {
     s.time_s = 0.001 * k;
     if (k > 100) {
       // 20 N along world +x at both hands, given in each hand's contact frame.
@@ -161,7 +161,7 @@ TEST_F(ControllerTick, AHandPullStartsTheCoMMove) {
   EXPECT_EQ(status_.state, pact::firmware::SitToStandState::kMoveComForward);
   EXPECT_EQ(status_.transitions, 1u);
   EXPECT_NEAR(controller_->state_machine().state_entry_time_s(), 3.001, 1e-9);
-  // The CoM reference has started forward: 0.499 s into a 0.5 s move of +0.1167 m.
+  // The CoM reference has moved forward: 1.499 s into a 1.5 s move of +0.1167 m.
   EXPECT_GT(status_.com_desired_m[0] - status_.com_m[0], 0.05);
 }
 

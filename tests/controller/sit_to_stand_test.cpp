@@ -93,7 +93,7 @@ TEST_F(SitToStandTest, DefaultConfigurationIsTheDesignNotes) {
   EXPECT_EQ(c.states[1].com_delta_m, Eigen::Vector3d(0.1167, 0.0, 0.0));
   EXPECT_EQ(c.states[2].com_delta_m, Eigen::Vector3d(0.005, 0.0, 0.0));
   EXPECT_EQ(c.states[3].com_delta_m, Eigen::Vector3d(0.03, -0.01, 0.22));
-  EXPECT_EQ(c.states[1].com_duration_s, 0.5);
+  EXPECT_EQ(c.states[1].com_duration_s, 1.5);
   EXPECT_EQ(c.states[2].com_duration_s, 0.5);
   EXPECT_EQ(c.states[3].com_duration_s, 2.0);
   EXPECT_EQ(c.states[0].contacts, RobotContacts::kUpperLegs);

@@ -1,9 +1,11 @@
 // The firmware's controller on the simulated plant, through the HAL, in lockstep. What holds
 // today: seated balancing with the bar held (also with model and sensor errors), the helping
-// partner's pull detected at the right time and the robot loading its feet. The full stand-up
-// does not yet succeed (see docs/simulation.md), so it is not asserted here.
+// partner's pull detected at the right time, the robot leaving the seat, reaching state 4 and
+// raising its CoM. The full stand-up does not yet succeed (it falls about 1 s into state 4, see
+// docs/simulation.md): its criteria are written down in a disabled test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sit_to_stand_run.hpp"
@@ -60,6 +62,49 @@ TEST(SitToStandSim, WithHelpTheFeetTakeTheWeightAndStateThreeStarts) {
   ASSERT_GE(r.states.size(), 3u);
   EXPECT_EQ(r.states[2].state, 3);
   EXPECT_GE(r.states[2].time_s - r.states[1].time_s, 1.5);  // the state's minimum time
+
+  // The helping partner pulls: world +x on both hands while its arms move (it pushed before).
+  double pull_N[2] = {0.0, 0.0};
+  int n = 0;
+  for (const auto& t : r.records) {
+    if (t.time_s < 3.0 || t.time_s >= 4.0) continue;
+    pull_N[0] += t.hand_force_x_N[0];
+    pull_N[1] += t.hand_force_x_N[1];
+    ++n;
+  }
+  ASSERT_GT(n, 0);
+  EXPECT_GT(pull_N[0] / n, 3.0);
+  EXPECT_GT(pull_N[1] / n, 3.0);
+
+  // States 1-4 in order; the thighs leave the seat and the CoM rises before any fault.
+  ASSERT_EQ(r.states.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(r.states[k].state, k + 1);
+  EXPECT_LT(r.states[3].time_s, 5.5);
+  bool seat_off = false;
+  double max_com_z_m = 0.0;
+  for (const auto& t : r.records) {
+    if (t.faults != 0) break;
+    seat_off = seat_off || (t.state >= 3 && t.chair_force_N < 5.0);
+    max_com_z_m = std::max(max_com_z_m, t.com_m[2]);
+  }
+  EXPECT_TRUE(seat_off);
+  EXPECT_GT(max_com_z_m, 0.40) << "seated, the CoM is at 0.38 m";
+  EXPECT_LE(r.max_torque_over_limit_Nm, 0.0);
+}
+
+// The acceptance criteria of the stand-up. It does not hold yet (the robot falls about 1 s into
+// state 4; docs/simulation.md), so it is disabled rather than loosened.
+TEST(SitToStandSim, DISABLED_StandsUpWithHelpWithinTwentySeconds) {
+  RunOptions o;
+  o.duration_s = 20.0;
+  const RunSummary r = pact::demo::run_sit_to_stand(o);
+  ASSERT_EQ(r.states.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(r.states[k].state, k + 1);
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_NEAR(r.final_com_height_m, r.final_com_height_ref_m, 0.02);
+  EXPECT_LT(r.final_base_tilt_rad, 10.0 * M_PI / 180.0);  // standing (it leans while seated)
+  EXPECT_TRUE(r.final_feet_only);
+  EXPECT_LE(r.max_torque_over_limit_Nm, 0.0);
 }
 
 TEST(SitToStandSim, APassivePartnerNeverTriggersTheMove) {

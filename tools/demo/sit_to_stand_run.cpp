@@ -165,6 +165,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     const Eigen::Vector3d com = plant.center_of_mass_m(sim::Agent::kRobot);  // ground truth
     t.com_m = {com.x(), com.y(), com.z()};
     t.com_desired_m = status.com_desired_m;
+    t.com_estimated_m = status.com_m;
     for (int i = 0; i < 6; ++i) {
       t.momentum[i] = status.chi[i];
       t.momentum_desired[i] = status.chi_desired[i];

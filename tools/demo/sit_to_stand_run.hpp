@@ -30,7 +30,8 @@ struct TickRecord {
   double time_s;
   int state;
   std::uint32_t faults;
-  std::array<double, 3> com_m, com_desired_m;
+  std::array<double, 3> com_m, com_desired_m;  // true (plant) and reference
+  std::array<double, 3> com_estimated_m;       // as the controller estimates it
   std::array<double, 6> momentum, momentum_desired;
   double alpha, V;
   std::array<double, 32> robot_torque_Nm;

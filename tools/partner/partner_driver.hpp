@@ -43,11 +43,15 @@ struct PartnerDriverConfig {
   PartnerMode mode = PartnerMode::kHelping;
   double start_s = 2.0;     // the pull starts after 2 s (design note)
   double duration_s = 2.0;  // and settles in 2 s
-  // Joint offsets of the helping pull (rad); opposing uses the opposite signs. Torso pitch
-  // back, shoulders pitched down and back, elbows bent: the hands come toward the partner.
-  double torso_pitch_rad = -0.35;
-  double shoulder_pitch_rad = 0.35;
-  double elbow_rad = 0.60;
+  // Joint offsets of the helping pull (rad); opposing uses the opposite signs. In the scene's
+  // grasp the partner's upper arms hang at the shoulder-pitch stop and its hands are below its
+  // torso joint, so the hands come toward the partner when the torso pitches forward and the
+  // elbows open (the elbows stop at their limit, -0.52 rad of the -0.70). The first version
+  // (torso back, shoulders back, elbows bent) pushed the robot's hands away from the partner:
+  // -22 N of world x on each hand by 3.5 s, -45 N in state 2.
+  double torso_pitch_rad = 0.35;
+  double shoulder_pitch_rad = 0.0;
+  double elbow_rad = -0.70;
 };
 
 template <typename Model>

@@ -118,7 +118,6 @@ class SitToStandController {
   void control(const Sensors& s, double dt_s, Commands& cmd) noexcept {
     if (!estimate_ok(s, true) || !estimate(s)) return;
     step_state_machine(s);
-    if (faults_ != 0) return;
     const auto ref = com_reference_.sample(s.time_s);
     task_.update(dt_s, dR_.centroidal_momentum, dR_.com_position_m, ref.position, ref.velocity,
                  ref.acceleration);
@@ -276,31 +275,14 @@ class SitToStandController {
     const StateParameters& p = machine_.parameters();
     if (p.contacts == RobotContacts::kFeet && robot_contacts_ != RobotContacts::kFeet) {
       set_robot_contacts(RobotContacts::kFeet);
-      anchor_on_level_sole();
+      robot_estimator_.reanchor(FR::l_sole, dR_);
       // The angular momentum was free in state 2: its integral starts again on the feet.
       task_.clear_angular_integral();
-      // The estimate at the new anchor now, so that the CoM move starts from it.
-      if (!estimate(s)) return;
     }
     set_posture(p.posture_rad, s.time_s);
     const auto now = com_reference_.sample(s.time_s);
     com_reference_.start(now.position, dR_.com_position_m + p.com_delta_m, s.time_s,
                          p.com_duration_s);
-  }
-
-  // Moves the base estimate's anchor to the left sole, taken flat on the ground: position and
-  // heading from the current estimate, roll and pitch zero. The thigh anchor has rolled with
-  // the seat slip by then (2-6 degrees measured), and a plain re-anchoring kept that tilt on
-  // the feet, a CoM error of several centimetres once standing.
-  void anchor_on_level_sole() noexcept {
-    using FR = typename ModelR::FrameId;
-    const int i = static_cast<int>(FR::l_sole);
-    const Eigen::Matrix3d& R = dR_.frame_rotation[i];
-    const double yaw_rad = std::atan2(R(1, 0), R(0, 0));
-    const Eigen::Matrix3d level =
-        Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const Eigen::Vector3d p_m = dR_.frame_position_m[i];
-    if (!robot_estimator_.init(FR::l_sole, level, p_m)) faults_ |= kFaultEstimator;
   }
 
   void set_robot_contacts(RobotContacts which) noexcept {

@@ -21,8 +21,8 @@ bool write_csv(const RunSummary& run, const std::string& path) {
                "time_s,state,faults,com_x_m,com_y_m,com_z_m,com_des_x_m,com_des_y_m,com_des_z_m,"
                "lin_mom_x_kgm_s,lin_mom_y_kgm_s,lin_mom_z_kgm_s,ang_mom_x_kgm2_s,ang_mom_y_kgm2_s,"
                "ang_mom_z_kgm2_s,lin_mom_des_x_kgm_s,lin_mom_des_y_kgm_s,lin_mom_des_z_kgm_s,"
-               "com_est_x_m,com_est_y_m,com_est_z_m,alpha,V,l_hand_fx_N,r_hand_fx_N,l_foot_fz_N,r_"
-               "foot_fz_N,chair_fz_N,base_tilt_rad");
+               "com_est_x_m,com_est_y_m,com_est_z_m,alpha,V,l_hand_fx_N,r_hand_fx_N,l_foot_fz_N,"
+               "r_foot_fz_N,chair_fz_N,base_tilt_rad");
   for (int j = 0; j < kN; ++j)
     std::fprintf(f, ",tau_robot_%s_Nm", model::pact_icub::kJointNames[j]);
   for (int j = 0; j < kN; ++j)

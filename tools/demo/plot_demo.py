@@ -49,8 +49,10 @@ def main():
         sys.exit(__doc__)
     d = load(sys.argv[1])
     out = sys.argv[2]
-    figure(d, [("CoM x (m)", [("measured", d["com_x_m"], "-"), ("desired", d["com_des_x_m"], "--")]),
-               ("CoM z (m)", [("measured", d["com_z_m"], "-"), ("desired", d["com_des_z_m"], "--")])],
+    figure(d, [("CoM x (m)", [("measured", d["com_x_m"], "-"), ("desired", d["com_des_x_m"], "--"),
+                              ("estimated", d["com_est_x_m"], ":")]),
+               ("CoM z (m)", [("measured", d["com_z_m"], "-"), ("desired", d["com_des_z_m"], "--"),
+                              ("estimated", d["com_est_z_m"], ":")])],
            out + "/com.png", "CoM tracking (state changes dotted)")
     figure(d, [("linear momentum (kg m/s)",
                 [(a, d["lin_mom_%s_kgm_s" % a], "-") for a in "xyz"]),

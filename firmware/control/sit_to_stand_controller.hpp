@@ -39,6 +39,13 @@ class SitToStandController {
   explicit SitToStandController(const ControllerConfig& config) noexcept
       : config_(config), machine_(config.sit_to_stand), task_(config.momentum) {
     set_postural_gains();
+    // The task as in state 2: the angular-momentum rows (K_d, K_p, K_D) weighted, so that the
+    // trunk may lean.
+    lean_law_ = config_.law;
+    const double w = std::clamp(config_.lean_angular_weight, 0.0, 1.0);
+    lean_law_.K_d.template bottomRows<3>() *= w;
+    lean_law_.K_p.template bottomRows<3>() *= w;
+    lean_law_.K_D.template bottomRows<3>() *= w;
     faults_ = kFaultNotInitialized;
   }
 
@@ -152,8 +159,9 @@ class SitToStandController {
       weight_inv = dR_.mass_matrix.diagonal().template tail<kNR>();
       weight_inv *= static_cast<double>(kNR) / weight_inv.sum();
     }
-    law_.compute(config_.mode, config_.law, A, b_H, c, task_.error(), task_.desired_rate(),
-                 task_.integral(), tau_0, weight_inv, tau, terms_);
+    const bool leaning = machine_.state() == SitToStandState::kMoveComForward;
+    law_.compute(config_.mode, leaning ? lean_law_ : config_.law, A, b_H, c, task_.error(),
+                 task_.desired_rate(), task_.integral(), tau_0, weight_inv, tau, terms_);
 
     JointsR limit = torque_limit_;
     if (config_.cop_guard && robot_contacts_ == RobotContacts::kFeet) limit_ankles_to_cop(s, limit);
@@ -268,6 +276,8 @@ class SitToStandController {
     if (p.contacts == RobotContacts::kFeet && robot_contacts_ != RobotContacts::kFeet) {
       set_robot_contacts(RobotContacts::kFeet);
       robot_estimator_.reanchor(FR::l_sole, dR_);
+      // The angular momentum was free in state 2: its integral starts again on the feet.
+      task_.clear_angular_integral();
     }
     set_posture(p.posture_rad, s.time_s);
     const auto now = com_reference_.sample(s.time_s);
@@ -421,6 +431,7 @@ class SitToStandController {
   }
 
   ControllerConfig config_;
+  LawGains<6> lean_law_;  // config_.law with the angular rows weighted by lean_angular_weight
   SitToStand machine_;
   MomentumTask task_;
   PartnerAwareLaw<6, kNR> law_;

@@ -121,6 +121,16 @@ std::string apply(std::string_view key, std::string_view v, RuntimeConfig& c) {
     if (!parse_bool(v, c.sim.one_tick_delay)) return "expected true or false";
   } else if (key == "sim.lockstep") {
     if (!parse_bool(v, c.sim.lockstep)) return "expected true or false";
+  } else if (key == "can.map") {
+    c.can.map_path = std::string(v);
+  } else if (key == "can.lost_after_ticks") {
+    if (!parse_int(v, 1, 1000, n)) return "expected an integer 1..1000";
+    c.can.lost_after_ticks = static_cast<std::uint32_t>(n);
+  } else if (key == "can.lockstep") {
+    if (!parse_bool(v, c.can.lockstep)) return "expected true or false";
+  } else if (key == "can.max_load") {
+    if (!parse_double(v, 0.05, 1.0, d)) return "expected a fraction 0.05..1";
+    c.can.max_load = d;
   } else {
     return "unknown key";
   }
@@ -178,7 +188,11 @@ const char* runtime_config_keys() {
          "  sim.mass_error = 0                 plant-side link mass error (fraction)\n"
          "  sim.noise = false                  sensor noise and bias\n"
          "  sim.one_tick_delay = false         sensors one tick late\n"
-         "  sim.lockstep = false               run on the plant's clock, as fast as it computes\n";
+         "  sim.lockstep = false               run on the plant's clock, as fast as it computes\n"
+         "  can.map =                          the CAN bus map (backend = socketcan)\n"
+         "  can.lost_after_ticks = 2           ticks without a device's PDO before it is lost\n"
+         "  can.max_load = 0.70                refuse a bus map above this load on any bus\n"
+         "  can.lockstep = false               time from the boards' answers (slow emulators)\n";
 }
 
 }  // namespace pact::firmware

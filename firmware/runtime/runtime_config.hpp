@@ -27,6 +27,13 @@ struct SimBackendSettings {
   bool lockstep = false;  // true: the plant's clock (as fast as it computes); false: wall clock
 };
 
+struct CanBackendConfig {
+  std::string map_path;                // the bus map (docs/can-protocol.md)
+  std::uint32_t lost_after_ticks = 2;  // reads without a device's cyclic frame: lost
+  double max_load = 0.70;              // refuse a map that loads any bus beyond this
+  bool lockstep = false;               // the boards own time (an emulator slower than real time)
+};
+
 struct RuntimeConfig {
   BackendKind backend = BackendKind::kSim;
   double period_s = 0.001;
@@ -39,6 +46,7 @@ struct RuntimeConfig {
   std::uint32_t log_decimation = 1;                // log every n-th tick
   std::string operator_socket = "/tmp/pact.sock";  // empty: no operator socket
   SimBackendSettings sim;
+  CanBackendConfig can;
 };
 
 struct ConfigError {

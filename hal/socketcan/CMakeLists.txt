@@ -8,3 +8,7 @@ target_link_libraries(pact_canopen PRIVATE pact_warnings)
 add_library(pact_socketcan STATIC src/socketcan_bus.cpp)
 target_include_directories(pact_socketcan PUBLIC include)
 target_link_libraries(pact_socketcan PUBLIC pact_canopen PRIVATE pact_warnings)
+
+# The HAL backend over several buses (header-only template on the agents' joint counts).
+add_library(pact_socketcan_backend INTERFACE)
+target_link_libraries(pact_socketcan_backend INTERFACE pact_socketcan pact_hal pact_hal_posix)

@@ -1,11 +1,17 @@
 # SocketCAN over a kernel CAN stack (label: vcan). The binaries need vcan interfaces, which
 # this project's CI machine lacks, so ctest runs them through run_vcan_tests.sh: natively on a
 # host with vcan, otherwise inside a qemu VM with Debian's stock kernel (cached in vm-cache/).
+add_executable(socketcan_bus_test socketcan_bus_test.cpp)
+target_link_libraries(socketcan_bus_test PRIVATE pact_socketcan GTest::gtest_main pact_warnings)
 set(pact_vcan_tests socketcan_bus_test)
-foreach(name ${pact_vcan_tests})
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE pact_socketcan GTest::gtest_main pact_warnings)
-endforeach()
+# The hardware-in-the-loop run (emulator + firmware over vcan): Release builds only, as the
+# VM emulates the CPU and a sanitizer build would take minutes.
+if(PACT_WITH_SIM AND NOT PACT_SANITIZE)
+  add_executable(hil_test hil_test.cpp)
+  target_link_libraries(hil_test PRIVATE pact_daemon pact_can_emulator_lib pact_sit_to_stand_run
+    pact_log_reader pact_model_pact_icub GTest::gtest_main pact_warnings)
+  list(APPEND pact_vcan_tests hil_test)
+endif()
 list(TRANSFORM pact_vcan_tests PREPEND "$<TARGET_FILE:" OUTPUT_VARIABLE files)
 list(TRANSFORM files APPEND ">")
 add_test(NAME vcan.socketcan_in_vm_or_native

@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
-# Runs test binaries that need a kernel CAN stack with vcan interfaces vcan0..vcan3.
+# Runs test binaries that need a kernel CAN stack with vcan interfaces vcan0..vcan31.
 #   run_vcan_tests.sh --cache DIR TEST_BINARY...
 # On a host whose kernel has vcan, natively (as root). Otherwise inside a small qemu VM with
 # Debian's stock kernel, which has vcan as a module: the kernel package is downloaded (not
 # installed) with apt-get and unpacked into DIR; its uncompressed ELF is booted directly (PVH
 # entry) with an initramfs of busybox, the CAN modules, ip and the tests with their shared
-# libraries. The guest's /init reports through qemu's isa-debug-exit device and a marker line.
+# libraries (two vCPUs: the emulator and the firmware run side by side). The guest's /init reports through qemu's isa-debug-exit device and a marker line.
 set -euo pipefail
 
 CACHE=""
 if [ "${1:-}" = "--cache" ]; then CACHE="$2"; shift 2; fi
 [ $# -gt 0 ] && [ -n "$CACHE" ] || { echo "usage: $0 --cache DIR TEST..." >&2; exit 2; }
 TESTS=("$@")
-INTERFACES=(vcan0 vcan1 vcan2 vcan3)
+INTERFACES=()
+for i in $(seq 0 31); do INTERFACES+=("vcan$i"); done  # the experiment's map at 1 kHz uses 32
 say() { printf 'vcan: %s\n' "$*" >&2; }
 
 native_vcan() {
@@ -65,18 +66,18 @@ copy_with_libs() {
   local tree="$1" prog="$2" dest="$3"
   mkdir -p "$tree/$(dirname "$dest")"
   cp "$prog" "$tree/$dest"
-  ldd "$prog" 2>/dev/null | grep -oE '/[^ ]+' | while read -r lib; do
+  { ldd "$prog" 2>/dev/null || true; } | { grep -oE '/[^ ]+' || true; } | while read -r lib; do
     [ -f "$lib" ] || continue
     mkdir -p "$tree/$(dirname "$lib")"
     [ -f "$tree/$lib" ] || cp -L "$lib" "$tree/$lib"
   done
 }
 
-# --- The base archive: busybox, the CAN modules, ip --------------------------------------
-if [ ! -f "$CACHE/base.cpio.gz" ]; then
+# --- The base archive: busybox, the CAN modules, ip, /init (rebuilt each run: it is quick) ----
+{
   base="$CACHE/base" && rm -rf "$base" && mkdir -p "$base"/{bin,proc,sys,dev,tmp}
   cp "$(command -v busybox)" "$base/bin/busybox"
-  ldd "$base/bin/busybox" 2>&1 | grep -q 'not a dynamic' ||
+  { ldd "$base/bin/busybox" 2>&1 || true; } | grep -q 'not a dynamic' ||
     { say "busybox is not static (install busybox-static)"; exit 1; }
   for m in drivers/net/can/dev/can-dev net/can/can drivers/net/can/vcan net/can/can-raw; do
     src="$CACHE/root/lib/modules/$version/kernel/$m.ko"
@@ -93,7 +94,7 @@ for m in can-dev can vcan can-raw; do
   f=/modules/$m.ko; [ -f $f ] || { xz -d $f.xz; }
   insmod $f || echo "vcan: insmod $m failed"
 done
-for i in vcan0 vcan1 vcan2 vcan3; do /sbin/ip link add dev $i type vcan && /sbin/ip link set $i up; done
+for n in $(seq 0 31); do /sbin/ip link add dev vcan$n type vcan && /sbin/ip link set vcan$n up; done
 rc=0
 for t in $(cat /tests/list); do
   echo "vcan: running $t"
@@ -105,7 +106,7 @@ sleep 5
 INIT
   chmod +x "$base/init"
   (cd "$base" && find . | cpio -o -H newc 2>/dev/null | gzip -1) >"$CACHE/base.cpio.gz"
-fi
+}
 
 # --- The tests archive, every run ---------------------------------------------------------
 work="$(mktemp -d)"
@@ -120,7 +121,7 @@ cat "$CACHE/base.cpio.gz" "$work/tests.cpio.gz" >"$work/initrd.gz"
 
 say "booting Debian's $version under qemu (software emulation)"
 rc=0
-timeout "${PACT_VCAN_VM_TIMEOUT:-600}" qemu-system-x86_64 -m 1024 -kernel "$CACHE/vmlinux" \
+timeout "${PACT_VCAN_VM_TIMEOUT:-600}" qemu-system-x86_64 -m 1024 -smp 2 -kernel "$CACHE/vmlinux" \
   -initrd "$work/initrd.gz" -append "console=ttyS0 quiet panic=-1" -nographic -no-reboot \
   -nic none -device isa-debug-exit,iobase=0xf4,iosize=0x04 >"$work/console.log" 2>&1 || rc=$?
 cat "$work/console.log"

@@ -8,11 +8,10 @@
 #include <memory>
 
 #include "control/sit_to_stand_controller.hpp"
-#include "pact/sim/agent_model.hpp"
 #include "pact/sim/plant.hpp"
 #include "pact/sim/sim_backend.hpp"
-#include "pact/sim/sit_to_stand_scene.hpp"
 #include "pact_icub_algorithms.hpp"
+#include "sim_experiment.hpp"
 
 namespace pact::demo {
 
@@ -102,34 +101,25 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
 }  // namespace
 
 RunSummary run_sit_to_stand(const RunOptions& o) {
-  sim::SceneOptions so;
-  so.robot_mass_error = o.robot_mass_error;
-  so.bar = o.bar;
-  const sim::Scene scene =
-      sim::make_sit_to_stand_scene(sim::describe_agent<Model>(), sim::describe_agent<Model>(), so);
-  sim::PlantConfig pc;
-  pc.noise.enabled = o.sensor_noise;
-  pc.one_tick_delay = o.one_tick_delay;
+  ExperimentOptions eo;
+  eo.mode = o.mode;
+  eo.partner = o.partner;
+  eo.robot_mass_error = o.robot_mass_error;
+  eo.sensor_noise = o.sensor_noise;
+  eo.one_tick_delay = o.one_tick_delay;
+  eo.bar = o.bar;
+  const SimExperiment e = make_sim_experiment(eo);
+  const sim::Scene& scene = e.scene;
+  const sim::PlantConfig& pc = e.plant;
   sim::Plant plant(scene, pc);
   sim::SimBackend<kN, kN> backend(plant);
   if (backend.start() != hal::Status::kOk) {
     std::fprintf(stderr, "pact demo: the simulated backend refused to start\n");
     return {};
   }
-
-  firmware::ControllerConfig cc;
-  cc.mode = o.mode;
-  cc.bar_held = o.bar;
-  const Eigen::Isometry3d ra = sim::start_pose(scene, sim::Agent::kRobot, "l_upper_leg_contact");
-  const Eigen::Isometry3d pa = sim::start_pose(scene, sim::Agent::kPartner, "l_sole");
-  cc.robot_anchor_R = ra.linear();
-  cc.robot_anchor_p_m = ra.translation();
-  cc.partner_anchor_R = pa.linear();
-  cc.partner_anchor_p_m = pa.translation();
+  const firmware::ControllerConfig& cc = e.controller;
   auto controller = std::make_unique<Controller>(cc);
-  partner::PartnerDriverConfig dc;
-  dc.mode = o.partner;
-  partner::PartnerDriver<Model> driver(dc);
+  partner::PartnerDriver<Model> driver(e.partner);
 
   auto sensors = std::make_unique<Controller::Sensors>();
   Controller::Commands robot_cmd{};

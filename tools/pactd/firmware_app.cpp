@@ -36,8 +36,7 @@ std::unique_ptr<Target> make_target(const firmware::RuntimeConfig& c, hal::Clock
     case firmware::BackendKind::kSim:
       return make_sim_target(c, wall, observer, error);
     case firmware::BackendKind::kSocketCan:
-      error = "backend 'socketcan' is not available yet in this build";
-      return nullptr;
+      return make_socketcan_target(c, error);
   }
   error = "unknown backend";
   return nullptr;
@@ -95,7 +94,8 @@ RunReport run_firmware(const firmware::RuntimeConfig& c, LoopObserver* observer)
   if (!c.operator_socket.empty() && !server.start(c.operator_socket, report.error)) return report;
 
   if (backend.start() != hal::Status::kOk) {
-    report.error = "the backend refused to start";
+    report.error = "the backend refused to start" +
+                   (target->start_error().empty() ? std::string() : ": " + target->start_error());
     return report;
   }
   auto first = std::make_unique<Backend::Sensors>();

@@ -30,6 +30,8 @@ class Target {
   // Called once with the first sensor frame, before the loop starts.
   virtual void prepare(const Backend::Sensors& first) = 0;
   virtual firmware::ControllerConfig controller_config() const = 0;
+  // Why start() failed, if the backend says (which bus, which step).
+  virtual std::string start_error() const { return {}; }
 };
 
 // The in-process ODE plant (nullptr with `error` set if this build has no simulation).
@@ -37,5 +39,10 @@ class Target {
 // `observer` (optional) is told when the plant's physics runs.
 std::unique_ptr<Target> make_sim_target(const firmware::RuntimeConfig& config, hal::Clock& wall,
                                         LoopObserver* observer, std::string& error);
+
+// Joint boards and sensors on SocketCAN buses, as `can.map` places them (nullptr with `error`
+// naming the file and the problem: a bad map, or a bus over its load limit).
+std::unique_ptr<Target> make_socketcan_target(const firmware::RuntimeConfig& config,
+                                              std::string& error);
 
 }  // namespace pact::daemon

@@ -125,6 +125,13 @@ bool SocketCanBus::send(const CanFrame& frame) noexcept {
   return false;
 }
 
+bool SocketCanBus::inject_error_frame(std::uint32_t error_class) noexcept {
+  can_frame f{};
+  f.can_id = CAN_ERR_FLAG | (error_class & CAN_ERR_MASK);
+  f.len = CAN_ERR_DLC;
+  return ::write(fd_, &f, sizeof(f)) == static_cast<ssize_t>(sizeof(f));
+}
+
 void SocketCanBus::on_error_frame(std::uint32_t can_id, const std::uint8_t* data) noexcept {
   ++counters_.error_frames;
   if (can_id & CAN_ERR_BUSOFF) {

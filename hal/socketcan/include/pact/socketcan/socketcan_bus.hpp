@@ -50,6 +50,9 @@ class SocketCanBus {
   // health and counters instead. Returns the data frames read.
   int receive(int max_frames = kRxCapacity) noexcept;
   bool pop(CanFrame& out) noexcept;
+  // The received frames not popped yet, oldest first (i < rx_count()).
+  int rx_count() const noexcept { return rx_count_; }
+  const CanFrame& rx_at(int i) const noexcept { return rx_[(rx_head_ + i) % kRxCapacity]; }
 
   // Queues a frame that must be on the bus by deadline_ns (on the caller's clock).
   bool queue(const CanFrame& frame, std::int64_t deadline_ns) noexcept;
@@ -58,6 +61,9 @@ class SocketCanBus {
 
   // Sends one frame now (bring-up tools, the emulator). False if the kernel refused it.
   bool send(const CanFrame& frame) noexcept;
+  // The board emulator's fault injection: an error frame of this class (CAN_ERR_BUSOFF,
+  // CAN_ERR_RESTARTED, ...) as a controller would report it. Not used by the firmware.
+  bool inject_error_frame(std::uint32_t error_class) noexcept;
 
   BusHealth health() const noexcept { return health_; }
   // After a restart the bus is error-active again (the firmware still needs a reset to enable).

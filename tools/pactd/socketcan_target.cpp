@@ -1,0 +1,93 @@
+// The firmware executable's CAN backend: the bus map from `can.map`, its load checked at the
+// tick rate, every bus opened through SocketCAN. The partner's driver runs as in simulation
+// (the emulator plays the partner's boards too). In builds with the simulation, the agents'
+// start anchors come from the experiment's scene, as the board emulator builds it.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "firmware_app.hpp"
+#include "pact/socketcan/socketcan_backend.hpp"
+#include "partner/partner_driver.hpp"
+#include "target.hpp"
+#ifdef PACT_HAVE_SIM
+#include "sim_experiment.hpp"
+#endif
+
+namespace pact::daemon {
+
+namespace {
+
+class CanPartner final : public Companion {
+ public:
+  explicit CanPartner(const partner::PartnerDriverConfig& c) : driver_(c) {}
+  void start(const Backend::Sensors& s) { driver_.start(s.partner); }
+  void before_control(const Backend::Sensors& s, Backend& backend) noexcept override {
+    driver_.command(s.time_s, commands_);
+    backend.write_partner(commands_);
+  }
+
+ private:
+  partner::PartnerDriver<Model> driver_;
+  Backend::PartnerCommands commands_{};
+};
+
+class CanTarget final : public Target {
+ public:
+  CanTarget(const socketcan::BusMap& map, const socketcan::CanBackendSettings& s,
+            const firmware::ControllerConfig& cc, const partner::PartnerDriverConfig& pc)
+      : backend_(map, s), controller_(cc), partner_(pc) {}
+  Backend& backend() override { return backend_; }
+  Companion* companion() override { return &partner_; }
+  void prepare(const Backend::Sensors& first) override { partner_.start(first); }
+  firmware::ControllerConfig controller_config() const override { return controller_; }
+  std::string start_error() const override { return backend_.last_error(); }
+
+ private:
+  socketcan::SocketCanBackend<kJoints, kJoints> backend_;
+  firmware::ControllerConfig controller_;
+  CanPartner partner_;
+};
+
+}  // namespace
+
+std::unique_ptr<Target> make_socketcan_target(const firmware::RuntimeConfig& c,
+                                              std::string& error) {
+  std::ifstream in(c.can.map_path);
+  if (!in) {
+    error = "can.map: cannot open the bus map '" + c.can.map_path + "'";
+    return nullptr;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  socketcan::BusMap map;
+  socketcan::BusMapError e;
+  const socketcan::DeviceNames names{model::pact_icub::kJointNames.data(),
+                                     model::pact_icub::kNumJoints};
+  if (!socketcan::parse_bus_map(text.str(), c.can.map_path, names, map, e)) {
+    error = e.message;
+    return nullptr;
+  }
+  if (!socketcan::check_bus_load(map, c.period_s, c.can.max_load, error)) {
+    error = c.can.map_path + ": " + error;
+    return nullptr;
+  }
+  socketcan::CanBackendSettings s;
+  s.period_s = c.period_s;
+  s.lost_after_ticks = static_cast<int>(c.can.lost_after_ticks);
+  s.lockstep = c.can.lockstep;
+  firmware::ControllerConfig cc;
+  partner::PartnerDriverConfig pc;
+#ifdef PACT_HAVE_SIM
+  demo::ExperimentOptions o;
+  demo::SimExperiment ex = demo::make_sim_experiment(o);
+  cc = ex.controller;
+  pc = ex.partner;
+#endif
+  cc.period_s = c.period_s;
+  if (!partner::parse_partner_mode(c.sim.partner.c_str(), pc.mode))
+    pc.mode = partner::PartnerMode::kPassive;
+  return std::make_unique<CanTarget>(map, s, cc, pc);
+}
+
+}  // namespace pact::daemon

@@ -9,8 +9,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <thread>
 
@@ -94,19 +92,12 @@ int main(int argc, char** argv) {
     std::fputs(emulator::experiment_bus_map(period_s, 0.7, prefix, buses).c_str(), stdout);
     return 0;
   }
-  std::ifstream in(map_path);
-  if (!in) {
-    std::fprintf(stderr, "pact_can_emulator: cannot open the bus map '%s'\n", map_path.c_str());
-    return 2;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
   socketcan::BusMap map;
-  socketcan::BusMapError error;
+  std::string map_error;
   const socketcan::DeviceNames names{model::pact_icub::kJointNames.data(),
                                      model::pact_icub::kNumJoints};
-  if (!socketcan::parse_bus_map(text.str(), map_path, names, map, error)) {
-    std::fprintf(stderr, "pact_can_emulator: %s\n", error.message.c_str());
+  if (!socketcan::load_bus_map(map_path, names, map, map_error)) {
+    std::fprintf(stderr, "pact_can_emulator: %s\n", map_error.c_str());
     return 2;
   }
   demo::SimExperiment e = demo::make_sim_experiment({});

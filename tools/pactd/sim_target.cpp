@@ -6,6 +6,7 @@
 #include "firmware_app.hpp"
 #include "pact/sim/plant.hpp"
 #include "pact/sim/sim_backend.hpp"
+#include "partner_companion.hpp"
 #include "sim_experiment.hpp"
 #include "sit_to_stand_run.hpp"
 #include "target.hpp"
@@ -13,20 +14,6 @@
 namespace pact::daemon {
 
 namespace {
-
-class PartnerCompanion final : public Companion {
- public:
-  explicit PartnerCompanion(const partner::PartnerDriverConfig& c) : driver_(c) {}
-  void start(const Backend::Sensors& s) { driver_.start(s.partner); }
-  void before_control(const Backend::Sensors& s, Backend& backend) noexcept override {
-    driver_.command(s.time_s, commands_);
-    backend.write_partner(commands_);
-  }
-
- private:
-  partner::PartnerDriver<Model> driver_;
-  Backend::PartnerCommands commands_{};
-};
 
 class ForwardPhysics final : public sim::PhysicsObserver {
  public:

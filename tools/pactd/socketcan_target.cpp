@@ -3,12 +3,10 @@
 // (the emulator plays the partner's boards too). In builds with the simulation, the agents'
 // start anchors come from the experiment's scene, as the board emulator builds it.
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "firmware_app.hpp"
 #include "pact/socketcan/socketcan_backend.hpp"
-#include "partner/partner_driver.hpp"
+#include "partner_companion.hpp"
 #include "target.hpp"
 #ifdef PACT_HAVE_SIM
 #include "sim_experiment.hpp"
@@ -17,20 +15,6 @@
 namespace pact::daemon {
 
 namespace {
-
-class CanPartner final : public Companion {
- public:
-  explicit CanPartner(const partner::PartnerDriverConfig& c) : driver_(c) {}
-  void start(const Backend::Sensors& s) { driver_.start(s.partner); }
-  void before_control(const Backend::Sensors& s, Backend& backend) noexcept override {
-    driver_.command(s.time_s, commands_);
-    backend.write_partner(commands_);
-  }
-
- private:
-  partner::PartnerDriver<Model> driver_;
-  Backend::PartnerCommands commands_{};
-};
 
 class CanTarget final : public Target {
  public:
@@ -46,26 +30,18 @@ class CanTarget final : public Target {
  private:
   socketcan::SocketCanBackend<kJoints, kJoints> backend_;
   firmware::ControllerConfig controller_;
-  CanPartner partner_;
+  PartnerCompanion partner_;
 };
 
 }  // namespace
 
 std::unique_ptr<Target> make_socketcan_target(const firmware::RuntimeConfig& c,
                                               std::string& error) {
-  std::ifstream in(c.can.map_path);
-  if (!in) {
-    error = "can.map: cannot open the bus map '" + c.can.map_path + "'";
-    return nullptr;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
   socketcan::BusMap map;
-  socketcan::BusMapError e;
   const socketcan::DeviceNames names{model::pact_icub::kJointNames.data(),
                                      model::pact_icub::kNumJoints};
-  if (!socketcan::parse_bus_map(text.str(), c.can.map_path, names, map, e)) {
-    error = e.message;
+  if (!socketcan::load_bus_map(c.can.map_path, names, map, error)) {
+    error = "can.map: " + error;
     return nullptr;
   }
   if (!socketcan::check_bus_load(map, c.period_s, c.can.max_load, error)) {

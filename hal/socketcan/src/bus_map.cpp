@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 namespace pact::socketcan {
 
@@ -171,6 +173,23 @@ bool parse_bus_map(std::string_view text, std::string_view file_name, const Devi
     used[d.bus][d.node] = true;
     if (map.device_count == kMaxDevices) return fail("more than 128 devices");
     map.devices[map.device_count++] = d;
+  }
+  return true;
+}
+
+bool load_bus_map(const std::string& path, const DeviceNames& names, BusMap& map,
+                  std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = path + ": cannot open the bus map";
+    return false;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  BusMapError e;
+  if (!parse_bus_map(text.str(), path, names, map, e)) {
+    error = e.message;
+    return false;
   }
   return true;
 }

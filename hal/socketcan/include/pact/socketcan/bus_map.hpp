@@ -53,6 +53,10 @@ struct BusMapError {
 bool parse_bus_map(std::string_view text, std::string_view file_name, const DeviceNames& names,
                    BusMap& map, BusMapError& error);
 
+// Reads `path` and parses it; false with `error` naming the file (and line) and the problem.
+bool load_bus_map(const std::string& path, const DeviceNames& names, BusMap& map,
+                  std::string& error);
+
 // Frames on each bus per tick and the load they make, worst-case bit stuffing.
 struct BusLoad {
   double frames_per_tick = 0.0;

@@ -37,9 +37,9 @@ target_link_libraries(pact_firmware
   PUBLIC pact_hal pact_model_pact_icub Eigen3::Eigen
   PRIVATE pact_firmware_flags)
 
-# The runtime around the controller: the fixed-rate loop, its timing, the lock-free rings to
-# the logger and the operator, and the executable's configuration. POSIX specifics (the clock,
-# SCHED_FIFO, mlockall) are in hal/posix/, not here.
-add_library(pact_runtime STATIC runtime/runtime_config.cpp)
-target_include_directories(pact_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pact_runtime PUBLIC pact_firmware pact_hal PRIVATE pact_firmware_flags)
+# The runtime around the controller: the fixed-rate loop, its timing, and the lock-free rings
+# to the logger and the operator (header-only). POSIX specifics (the clock, SCHED_FIFO,
+# mlockall) are in hal/posix/; the executable's configuration is in tools/pactd/.
+add_library(pact_runtime INTERFACE)
+target_include_directories(pact_runtime INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pact_runtime INTERFACE pact_firmware pact_hal)

@@ -11,5 +11,5 @@ pact_fuzz_target(fuzz_can_decode ${PROJECT_SOURCE_DIR}/hal/socketcan/src/message
 target_include_directories(fuzz_can_decode PRIVATE ${PROJECT_SOURCE_DIR}/hal/socketcan/include)
 pact_fuzz_target(fuzz_bus_map ${PROJECT_SOURCE_DIR}/hal/socketcan/src/bus_map.cpp)
 target_include_directories(fuzz_bus_map PRIVATE ${PROJECT_SOURCE_DIR}/hal/socketcan/include)
-pact_fuzz_target(fuzz_runtime_config ${PROJECT_SOURCE_DIR}/firmware/runtime/runtime_config.cpp)
-target_include_directories(fuzz_runtime_config PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
+pact_fuzz_target(fuzz_runtime_config ${PROJECT_SOURCE_DIR}/tools/pactd/runtime_config.cpp)
+target_include_directories(fuzz_runtime_config PRIVATE ${PROJECT_SOURCE_DIR}/tools/pactd)

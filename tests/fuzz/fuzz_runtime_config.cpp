@@ -4,13 +4,13 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "runtime/runtime_config.hpp"
+#include "runtime_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  pact::firmware::RuntimeConfig c;
-  pact::firmware::ConfigError e;
-  if (!pact::firmware::parse_runtime_config(text, "fuzz.conf", c, e) &&
+  pact::daemon::RuntimeConfig c;
+  pact::daemon::ConfigError e;
+  if (!pact::daemon::parse_runtime_config(text, "fuzz.conf", c, e) &&
       e.message.rfind("fuzz.conf:", 0) != 0) {
     std::abort();
   }

@@ -10,7 +10,7 @@ endfunction()
 
 pact_rt_test(spsc_ring_test pact_runtime)
 pact_rt_test(tick_timer_test pact_runtime)
-pact_rt_test(runtime_config_test pact_runtime)
+pact_rt_test(runtime_config_test pact_daemon)
 pact_rt_test(fixed_rate_loop_test pact_runtime pact_hal_fake)
 pact_rt_test(operator_socket_test pact_daemon pact_hal_fake)
 pact_rt_test(log_reader_test pact_log_reader)

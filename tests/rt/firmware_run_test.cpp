@@ -35,7 +35,7 @@ class CountLoopAllocations final : public LoopObserver {
 
 TEST(FirmwareRun, ThreeSecondsOnTheSimulatedPlantAllocateNothingAndLogEveryTick) {
   const std::string log_path = "/tmp/pact-run-test-" + std::to_string(::getpid()) + ".log";
-  firmware::RuntimeConfig c;
+  daemon::RuntimeConfig c;
   c.autostart = true;
   c.duration_s = 3.0;
   c.max_consecutive_overruns = 0;  // CI machines (and sanitizers) are slower than real time
@@ -83,7 +83,7 @@ TEST(FirmwareRun, AConfigFileWithABadKeyIsRefusedByName) {
   ASSERT_TRUE(f);
   std::fputs("backend = sim\nrt.priority = urgent\n", f);
   std::fclose(f);
-  firmware::RuntimeConfig c;
+  daemon::RuntimeConfig c;
   std::string error;
   EXPECT_FALSE(load_runtime_config(path, c, error));
   EXPECT_EQ(error, path + ":2: key 'rt.priority': expected an integer 0..99 (0: no SCHED_FIFO)");

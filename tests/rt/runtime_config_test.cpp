@@ -2,9 +2,9 @@
 // that names the file, the line and the key.
 #include <gtest/gtest.h>
 
-#include "runtime/runtime_config.hpp"
+#include "runtime_config.hpp"
 
-namespace pact::firmware {
+namespace pact::daemon {
 namespace {
 
 TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
@@ -98,4 +98,4 @@ TEST(RuntimeConfig, EmptyTextKeepsTheDefaults) {
 }
 
 }  // namespace
-}  // namespace pact::firmware
+}  // namespace pact::daemon

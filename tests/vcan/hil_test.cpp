@@ -89,8 +89,8 @@ HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double
     });
   }
 
-  firmware::RuntimeConfig c;
-  c.backend = firmware::BackendKind::kSocketCan;
+  daemon::RuntimeConfig c;
+  c.backend = daemon::BackendKind::kSocketCan;
   c.can.map_path = map_path;
   c.can.lockstep = true;
   c.can.lost_after_ticks = 2;

@@ -2,7 +2,7 @@
 # with the logger thread and the operator socket. pact_daemon is that program as a library for
 # the `rt` tests; backends are linked in as the build has them (no ODE on the robot PC).
 add_library(pact_daemon STATIC firmware_app.cpp operator_server.cpp log_writer.cpp
-  socketcan_target.cpp)
+  runtime_config.cpp socketcan_target.cpp)
 target_include_directories(pact_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pact_daemon PUBLIC pact_runtime pact_hal_posix
   PRIVATE pact_socketcan_backend pact_partner_driver pact_warnings)

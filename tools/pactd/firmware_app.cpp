@@ -30,12 +30,12 @@ extern "C" void on_signal(int) {
   }
 }
 
-std::unique_ptr<Target> make_target(const firmware::RuntimeConfig& c, hal::Clock& wall,
+std::unique_ptr<Target> make_target(const daemon::RuntimeConfig& c, hal::Clock& wall,
                                     LoopObserver* observer, std::string& error) {
   switch (c.backend) {
-    case firmware::BackendKind::kSim:
+    case daemon::BackendKind::kSim:
       return make_sim_target(c, wall, observer, error);
-    case firmware::BackendKind::kSocketCan:
+    case daemon::BackendKind::kSocketCan:
       return make_socketcan_target(c, error);
   }
   error = "unknown backend";
@@ -44,7 +44,7 @@ std::unique_ptr<Target> make_target(const firmware::RuntimeConfig& c, hal::Clock
 
 }  // namespace
 
-bool load_runtime_config(const std::string& path, firmware::RuntimeConfig& config,
+bool load_runtime_config(const std::string& path, daemon::RuntimeConfig& config,
                          std::string& error) {
   std::ifstream in(path);
   if (!in) {
@@ -53,15 +53,15 @@ bool load_runtime_config(const std::string& path, firmware::RuntimeConfig& confi
   }
   std::stringstream text;
   text << in.rdbuf();
-  firmware::ConfigError e;
-  if (!firmware::parse_runtime_config(text.str(), path, config, e)) {
+  daemon::ConfigError e;
+  if (!daemon::parse_runtime_config(text.str(), path, config, e)) {
     error = e.message;
     return false;
   }
   return true;
 }
 
-RunReport run_firmware(const firmware::RuntimeConfig& c, LoopObserver* observer) {
+RunReport run_firmware(const daemon::RuntimeConfig& c, LoopObserver* observer) {
   RunReport report;
   hal::posix::MonotonicClock wall;
   std::unique_ptr<Target> target = make_target(c, wall, observer, report.error);

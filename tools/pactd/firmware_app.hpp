@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "runtime/latency_histogram.hpp"
-#include "runtime/runtime_config.hpp"
+#include "runtime_config.hpp"
 
 namespace pact::daemon {
 
@@ -42,10 +42,10 @@ struct RunReport {
   std::uint64_t log_dropped = 0;
 };
 
-RunReport run_firmware(const firmware::RuntimeConfig& config, LoopObserver* observer = nullptr);
+RunReport run_firmware(const daemon::RuntimeConfig& config, LoopObserver* observer = nullptr);
 
 // Reads and parses a config file; false with a message naming the file (and line, and key).
-bool load_runtime_config(const std::string& path, firmware::RuntimeConfig& config,
+bool load_runtime_config(const std::string& path, daemon::RuntimeConfig& config,
                          std::string& error);
 
 // A multi-line human summary of a report.

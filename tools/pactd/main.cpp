@@ -22,14 +22,14 @@ int usage(FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  pact::firmware::RuntimeConfig config;
+  pact::daemon::RuntimeConfig config;
   std::string overrides;
   std::string config_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") return usage(stdout);
     if (a == "--keys") {
-      std::fputs(pact::firmware::runtime_config_keys(), stdout);
+      std::fputs(pact::daemon::runtime_config_keys(), stdout);
       return 0;
     }
     if ((a == "--config" || a == "--set") && i + 1 < argc) {
@@ -47,8 +47,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  pact::firmware::ConfigError e;
-  if (!pact::firmware::parse_runtime_config(overrides, "--set", config, e)) {
+  pact::daemon::ConfigError e;
+  if (!pact::daemon::parse_runtime_config(overrides, "--set", config, e)) {
     std::fprintf(stderr, "pactd: %s\n", e.message.c_str());
     return 2;
   }

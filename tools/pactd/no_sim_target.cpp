@@ -4,7 +4,7 @@
 
 namespace pact::daemon {
 
-std::unique_ptr<Target> make_sim_target(const firmware::RuntimeConfig&, hal::Clock&, LoopObserver*,
+std::unique_ptr<Target> make_sim_target(const daemon::RuntimeConfig&, hal::Clock&, LoopObserver*,
                                         std::string& error) {
   error = "backend 'sim' is not built into this executable (configure with PACT_WITH_SIM=ON)";
   return nullptr;

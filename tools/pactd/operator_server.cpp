@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "fault_names.hpp"
-#include "runtime/operator_protocol.hpp"
+#include "operator_protocol.hpp"
 
 namespace pact::daemon {
 

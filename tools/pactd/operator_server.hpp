@@ -1,5 +1,5 @@
 // The operator's Unix socket: a thread outside the real-time loop that accepts local
-// connections, reads the line protocol (runtime/operator_protocol.hpp), posts commands to the
+// connections, reads the line protocol (operator_protocol.hpp), posts commands to the
 // loop's mailbox and waits for the loop to take them, and answers status queries from the
 // statistics the loop publishes. Several clients may connect; requests are served in turn.
 #pragma once

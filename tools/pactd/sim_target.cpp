@@ -27,7 +27,7 @@ class ForwardPhysics final : public sim::PhysicsObserver {
 
 class SimTarget final : public Target {
  public:
-  SimTarget(const demo::SimExperiment& e, const firmware::RuntimeConfig& c, hal::Clock& wall,
+  SimTarget(const demo::SimExperiment& e, const daemon::RuntimeConfig& c, hal::Clock& wall,
             LoopObserver* observer)
       : experiment_(e),
         plant_(experiment_.scene, experiment_.plant),
@@ -53,7 +53,7 @@ class SimTarget final : public Target {
 
 }  // namespace
 
-std::unique_ptr<Target> make_sim_target(const firmware::RuntimeConfig& c, hal::Clock& wall,
+std::unique_ptr<Target> make_sim_target(const daemon::RuntimeConfig& c, hal::Clock& wall,
                                         LoopObserver* observer, std::string& error) {
   demo::ExperimentOptions o;
   if (!demo::parse_control_mode(c.controller_mode, o.mode) ||

@@ -35,8 +35,7 @@ class CanTarget final : public Target {
 
 }  // namespace
 
-std::unique_ptr<Target> make_socketcan_target(const firmware::RuntimeConfig& c,
-                                              std::string& error) {
+std::unique_ptr<Target> make_socketcan_target(const daemon::RuntimeConfig& c, std::string& error) {
   socketcan::BusMap map;
   const socketcan::DeviceNames names{model::pact_icub::kJointNames.data(),
                                      model::pact_icub::kNumJoints};

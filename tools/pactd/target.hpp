@@ -10,7 +10,7 @@
 #include "pact/hal/backend.hpp"
 #include "pact_icub_algorithms.hpp"
 #include "runtime/loop_companion.hpp"
-#include "runtime/runtime_config.hpp"
+#include "runtime_config.hpp"
 
 namespace pact::daemon {
 
@@ -37,12 +37,12 @@ class Target {
 // The in-process ODE plant (nullptr with `error` set if this build has no simulation).
 // `wall` paces the plant unless config.sim.lockstep.
 // `observer` (optional) is told when the plant's physics runs.
-std::unique_ptr<Target> make_sim_target(const firmware::RuntimeConfig& config, hal::Clock& wall,
+std::unique_ptr<Target> make_sim_target(const daemon::RuntimeConfig& config, hal::Clock& wall,
                                         LoopObserver* observer, std::string& error);
 
 // Joint boards and sensors on SocketCAN buses, as `can.map` places them (nullptr with `error`
 // naming the file and the problem: a bad map, or a bus over its load limit).
-std::unique_ptr<Target> make_socketcan_target(const firmware::RuntimeConfig& config,
+std::unique_ptr<Target> make_socketcan_target(const daemon::RuntimeConfig& config,
                                               std::string& error);
 
 }  // namespace pact::daemon

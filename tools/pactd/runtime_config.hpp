@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace pact::firmware {
+namespace pact::daemon {
 
 enum class BackendKind : std::uint8_t { kSim, kSocketCan };
 
@@ -20,7 +20,7 @@ struct RealtimeSettings {
 };
 
 struct SimBackendSettings {
-  std::string partner = "helping";  // the partner driver's mode: helping, passive, opposing
+  std::string partner = "helping";  // helping, passive, opposing (allowed at init)
   double mass_error = 0.0;          // fraction, plant side
   bool noise = false;
   bool one_tick_delay = false;
@@ -28,7 +28,7 @@ struct SimBackendSettings {
 };
 
 struct CanBackendConfig {
-  std::string map_path;                // the bus map (docs/can-protocol.md)
+  std::string map_path;                // the bus map file (allowed at init)
   std::uint32_t lost_after_ticks = 2;  // reads without a device's cyclic frame: lost
   double max_load = 0.70;              // refuse a map that loads any bus beyond this
   bool lockstep = false;               // the boards own time (an emulator slower than real time)
@@ -39,7 +39,7 @@ struct RuntimeConfig {
   double period_s = 0.001;
   std::uint32_t max_consecutive_overruns = 10;  // 0: overruns are counted, never a fault
   RealtimeSettings realtime;
-  std::string controller_mode = "partner_aware";   // partner_aware, cancel, robot_only
+  std::string controller_mode = "partner_aware";   // or cancel, robot_only (allowed at init)
   bool autostart = false;                          // enable control at once (else: operator start)
   double duration_s = 0.0;                         // stop after this long; 0: until shutdown
   std::string log_path;                            // binary log; empty: no log
@@ -63,4 +63,4 @@ bool parse_runtime_config(std::string_view text, std::string_view file_name, Run
 // The keys the parser knows, one per line with its meaning, for --help and the docs.
 const char* runtime_config_keys();
 
-}  // namespace pact::firmware
+}  // namespace pact::daemon

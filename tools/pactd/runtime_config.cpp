@@ -1,10 +1,10 @@
-#include "runtime/runtime_config.hpp"
+#include "runtime_config.hpp"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
-namespace pact::firmware {
+namespace pact::daemon {
 
 namespace {
 
@@ -195,4 +195,4 @@ const char* runtime_config_keys() {
          "  can.lockstep = false               time from the boards' answers (slow emulators)\n";
 }
 
-}  // namespace pact::firmware
+}  // namespace pact::daemon

@@ -27,7 +27,7 @@ struct Contact {
   bool involves_robot() const noexcept { return kind != ContactKind::kPartnerEnvironment; }
 };
 
-inline constexpr int kMaxContacts = 6;
+inline constexpr int kMaxContacts = 8;
 inline constexpr int kMaxConstraintRows = 6 * kMaxContacts;
 
 class ContactSet {

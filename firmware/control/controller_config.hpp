@@ -63,6 +63,8 @@ struct ControllerConfig {
   // On the feet, saturate the ankles at the torque the sole can react within cop_box_m.
   bool cop_guard = true;
   CopBox cop_box_m{};
+  // Rounds of re-solving the law with the saturated joints held at their limits (0: clip only).
+  int saturation_resolves = 2;
   double torque_limit_Nm = 60.0;       // saturation; the model's effort limit if lower
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
   SensorLimits sensor_limits{};
@@ -75,7 +77,8 @@ struct ControllerConfig {
   Eigen::Vector3d partner_anchor_p_m = Eigen::Vector3d(0.6, 0.07, 0.0);
   // The agents face each other: the partner's left hand holds the bar at the robot's right.
   bool facing = true;
-  bool bar_held = true;  // mutual hand contacts are modelled (ignored in kRobotOnly)
+  bool bar_held = true;    // mutual hand contacts are modelled (ignored in kRobotOnly)
+  bool bar_rigid = false;  // the bar welds all four hands (a third mutual contact closes it)
 };
 
 }  // namespace pact::firmware

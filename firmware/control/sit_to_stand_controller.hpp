@@ -73,8 +73,16 @@ class SitToStandController {
       const FH h_hands[2] = {FH::l_hand_contact, FH::r_hand_contact};
       const FR r_hands[2] = {config_.facing ? FR::r_hand_contact : FR::l_hand_contact,
                              config_.facing ? FR::l_hand_contact : FR::r_hand_contact};
-      for (int k = 0; k < 2; ++k) {
-        const int hf = static_cast<int>(h_hands[k]), rf = static_cast<int>(r_hands[k]);
+      // The two hand-to-hand welds, and with bar_rigid a third (the partner's first hand to
+      // the robot's other hand) that closes the loop a rigid bar makes. Without it the model
+      // routes the squeeze between the partner's own two hands through the robot's arms and
+      // torso: during the pull it predicts about 150 N up or down on each robot hand where the
+      // sensors measure 20 N. With it the seated prediction matches the sensors, but the
+      // controller tuned on the two welds does worse (docs/simulation.md), so it is off.
+      const int pairs = config_.bar_rigid ? 3 : 2;
+      for (int k = 0; k < pairs; ++k) {
+        const int hf = static_cast<int>(h_hands[k % 2]);
+        const int rf = static_cast<int>(r_hands[k == 2 ? 1 : k]);
         contacts_.add_mutual(hf, rf, dH_.frame_rotation[hf], dH_.frame_position_m[hf],
                              dR_.frame_position_m[rf]);
       }
@@ -165,7 +173,24 @@ class SitToStandController {
 
     JointsR limit = torque_limit_;
     if (config_.cop_guard && robot_contacts_ == RobotContacts::kFeet) limit_ankles_to_cop(s, limit);
+    // Saturation without losing the task: a joint over its limit is held at the limit and the
+    // law is solved again for the others (an active set, config_.saturation_resolves rounds), so
+    // that when the CoP guard caps the ankles, hips and torso make up the momentum rate.
     limited_ = 0;
+    for (int round = 0; round < config_.saturation_resolves; ++round) {
+      bool over = false;
+      for (int j = 0; j < kNR; ++j) {
+        if (!std::isfinite(tau(j)) || (limited_ >> j & 1u) || std::abs(tau(j)) <= limit(j))
+          continue;
+        tau_0(j) = std::copysign(limit(j), tau(j));
+        weight_inv(j) = 0.0;
+        limited_ |= 1u << j;
+        over = true;
+      }
+      if (!over) break;
+      law_.compute(config_.mode, leaning ? lean_law_ : config_.law, A, b_H, c, task_.error(),
+                   task_.desired_rate(), task_.integral(), tau_0, weight_inv, tau, terms_);
+    }
     for (int j = 0; j < kNR; ++j) {
       if (!std::isfinite(tau(j))) {
         faults_ |= kFaultCommandNonFinite;
@@ -180,6 +205,8 @@ class SitToStandController {
     }
     // The wrenches the commanded (saturated) torques produce, for the status.
     coupled_.contact_wrenches(tau, wrenches_);
+    chi_rate_model_.noalias() = A * tau;
+    chi_rate_model_ += b_H + c;
   }
 
   // On the feet, an ankle torque beyond what the sole can react (its normal force times the
@@ -388,6 +415,7 @@ class SitToStandController {
       st.chi[k] = dR_.centroidal_momentum(k);
       st.chi_desired[k] = task_.desired()(k);
       st.chi_error[k] = task_.error()(k);
+      st.chi_rate_model[k] = chi_rate_model_(k);
     }
     const auto ref = com_reference_.sample(s.time_s);
     for (int k = 0; k < 3; ++k) {
@@ -436,6 +464,7 @@ class SitToStandController {
   MomentumTask task_;
   PartnerAwareLaw<6, kNR> law_;
   LawTerms<6> terms_;
+  Vector6 chi_rate_model_ = Vector6::Zero();
   MinJerk<3> com_reference_;
   BaseEstimator<ModelR> robot_estimator_;
   BaseEstimator<ModelH> partner_estimator_;

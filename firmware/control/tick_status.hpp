@@ -42,6 +42,9 @@ struct TickStatus {
   std::array<double, 6> chi{};  // centroidal momentum [linear; angular]
   std::array<double, 6> chi_desired{};
   std::array<double, 6> chi_error{};
+  // The momentum rate the coupled model predicts for the commanded (saturated) torques,
+  // A tau + b_H + c: against the measured rate it shows how far the model is from the plant.
+  std::array<double, 6> chi_rate_model{};
   std::array<double, 3> com_m{};
   std::array<double, 3> com_desired_m{};
 

@@ -179,24 +179,45 @@ Scene make_sit_to_stand_scene(const AgentModel& partner, const AgentModel& robot
   flatten_soles(robot, r.pose);
   stand_on_ground(robot, r.pose);
 
-  // The chair: its top where the thighs are lowest, from behind the hips to short of the knees.
+  // The chair: from behind the hips to short of the knees, its top touching the thighs.
   {
     const auto T = body_poses(robot, r.pose);
     const int thighs[2] = {robot.frames[frame_index(robot, "l_upper_leg_contact")].body,
                            robot.frames[frame_index(robot, "r_upper_leg_contact")].body};
-    double top = 1e9, knee_x = 1e9;
-    for (const ShapeSpec& s : robot.shapes) {
-      if (s.body == thighs[0] || s.body == thighs[1]) {
-        top = std::min(top, lowest_point_z(s, shape_pose(T, s)));
-      }
-    }
+    double knee_x = 1e9;
     for (int thigh : thighs) {
       for (std::size_t k = 0; k < robot.bodies.size(); ++k) {
         if (robot.bodies[k].parent == thigh) knee_x = std::min(knee_x, T[k].translation().x());
       }
     }
-    if (top > 1e8 || knee_x > 1e8) fail(robot, "the thighs have no collision shape or knee");
-    const double front = knee_x - 0.07, back = T[0].translation().x() - 0.20;
+    if (knee_x > 1e8) fail(robot, "the thighs have no knee");
+    // The top touches the thighs where they are lowest over the chair (an inclined thigh is
+    // lowest at the knee, past the front edge). The front edge stops short of the knees and of
+    // the shanks, which slope back under the knees: a chair through a shank makes ODE throw the
+    // robot off it at the first step.
+    const double back = T[0].translation().x() - 0.20;
+    auto top_for = [&](double front) {
+      double top = INFINITY;
+      for (const ShapeSpec& s : robot.shapes) {
+        if (s.body == thighs[0] || s.body == thighs[1]) {
+          top = std::min(top, lowest_point_z_within_x(s, shape_pose(T, s), back, front));
+        }
+      }
+      return top;
+    };
+    auto clear_of_others = [&](double front, double top) {
+      for (const ShapeSpec& s : robot.shapes) {
+        if (s.body == thighs[0] || s.body == thighs[1]) continue;
+        if (lowest_point_z_within_x(s, shape_pose(T, s), back, front) < top + 0.01) return false;
+      }
+      return true;
+    };
+    double front = knee_x - 0.07;
+    while (front > back + 0.10 && !clear_of_others(front, top_for(front))) front -= 0.005;
+    const double top = top_for(front);
+    if (!std::isfinite(top) || !clear_of_others(front, top)) {
+      fail(robot, "no chair fits under the thighs without touching another link");
+    }
     scene.chair_size_m = {front - back, 0.40, top};
     scene.chair_center_m = {0.5 * (front + back), 0.0, 0.5 * top};
   }

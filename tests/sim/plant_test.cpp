@@ -173,6 +173,47 @@ TEST(Plant, ASilencedBoardReportsItselfLostAndStopsDriving) {
   EXPECT_NE(plant.applied_torque_Nm(Agent::kRobot, 3), 5.0);
 }
 
+// The chair's top touches the thighs over its own extent and no other link goes into it. The
+// first scene took the top at the knees, where an inclined thigh is lowest, and ran the chair
+// under the shanks: at the first step ODE threw the robot off the chair (421 N on the feet, no
+// load on the chair, CoM 7.6 mm and soles 31 mm moved in 0.2 s, all measured with this test).
+// Held in position by its boards, the robot now starts on the chair: 154 N on it at once, 18 N
+// on the feet, 3.2 mm and 7.9 mm.
+TEST(Plant, TheSeatedRobotStartsOnTheChairWithoutADrop) {
+  const pact::sim::Scene scene = experiment_scene();
+  pact::sim::Plant plant(scene, {});
+  std::array<pact::hal::JointCommand, kN> hold;
+  for (int j = 0; j < kN; ++j) {
+    hold[j] = {pact::hal::JointMode::kPosition, scene.robot.pose.joints_rad[j], 0.0};
+  }
+  plant.set_commands(Agent::kRobot, hold.data(), kN);
+  for (int j = 0; j < kN; ++j) hold[j].setpoint = scene.partner.pose.joints_rad[j];
+  plant.set_commands(Agent::kPartner, hold.data(), kN);
+  const double weight_N = Model::kTotalMass_kg * 9.81;
+  const Eigen::Vector3d com0 = plant.center_of_mass_m(Agent::kRobot);
+  const Eigen::Vector3d sole0 =
+      plant.frame_pose(Agent::kRobot, scene.robot.sites.wrench_frame[2]).translation();
+  double first_feet_N = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    plant.step();
+    const Readout r = read(plant, Agent::kRobot);
+    double feet = 0.0;
+    for (auto site : {pact::hal::WrenchSite::kLeftFoot, pact::hal::WrenchSite::kRightFoot}) {
+      feet += std::abs(r.wrenches[static_cast<int>(site)].wrench[2]);
+    }
+    if (k == 0) first_feet_N = feet;
+    if (k == 0) {
+      EXPECT_GT(plant.contacts(Agent::kRobot).chair_normal_force_N, 0.3 * weight_N)
+          << "the chair carries the robot from the first step";
+    }
+  }
+  EXPECT_LT(first_feet_N, 0.3 * weight_N) << "no impact on the feet";
+  EXPECT_LT((plant.center_of_mass_m(Agent::kRobot) - com0).norm(), 0.005) << "no drop";
+  const Eigen::Vector3d sole =
+      plant.frame_pose(Agent::kRobot, scene.robot.sites.wrench_frame[2]).translation();
+  EXPECT_LT((sole - sole0).norm(), 0.015) << "the soles stay where they were put";
+}
+
 TEST(Scene, TheRobotSitsOnTheChairWithFlatSolesAndThePartnerHoldsTheBar) {
   const pact::sim::Scene s = experiment_scene();
   for (const char* sole : {"l_sole", "r_sole"}) {

@@ -23,7 +23,8 @@ bool write_csv(const RunSummary& run, const std::string& path) {
                "lin_mom_x_kgm_s,lin_mom_y_kgm_s,lin_mom_z_kgm_s,ang_mom_x_kgm2_s,ang_mom_y_kgm2_s,"
                "ang_mom_z_kgm2_s,lin_mom_des_x_kgm_s,lin_mom_des_y_kgm_s,lin_mom_des_z_kgm_s,"
                "com_est_x_m,com_est_y_m,com_est_z_m,alpha,V,l_hand_fx_N,r_hand_fx_N,l_foot_fz_N,"
-               "r_foot_fz_N,chair_fz_N,base_tilt_rad");
+               "r_foot_fz_N,chair_fz_N,base_tilt_rad,sole_x_m,dlin_model_x_N,dlin_model_y_N,"
+               "dlin_model_z_N,dang_model_x_Nm,dang_model_y_Nm,dang_model_z_Nm");
   for (int j = 0; j < kN; ++j)
     std::fprintf(f, ",tau_robot_%s_Nm", model::pact_icub::kJointNames[j]);
   for (int j = 0; j < kN; ++j)
@@ -36,9 +37,10 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (double v : t.momentum) std::fprintf(f, ",%.6f", v);
     for (int i = 0; i < 3; ++i) std::fprintf(f, ",%.6f", t.momentum_desired[i]);
     for (double v : t.com_estimated_m) std::fprintf(f, ",%.6f", v);
-    std::fprintf(f, ",%.6g,%.6g,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f", t.alpha, t.V, t.hand_force_x_N[0],
-                 t.hand_force_x_N[1], t.foot_force_z_N[0], t.foot_force_z_N[1], t.chair_force_N,
-                 t.base_tilt_rad);
+    std::fprintf(f, ",%.6g,%.6g,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f", t.alpha, t.V,
+                 t.hand_force_x_N[0], t.hand_force_x_N[1], t.foot_force_z_N[0], t.foot_force_z_N[1],
+                 t.chair_force_N, t.base_tilt_rad, t.sole_x_m);
+    for (double v : t.momentum_rate_model) std::fprintf(f, ",%.4f", v);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.robot_torque_Nm[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_torque_Nm[j]);
     std::fprintf(f, "\n");

@@ -49,8 +49,11 @@ def main():
         sys.exit(__doc__)
     d = load(sys.argv[1])
     out = sys.argv[2]
-    figure(d, [("CoM x (m)", [("measured", d["com_x_m"], "-"), ("desired", d["com_des_x_m"], "--"),
-                              ("estimated", d["com_est_x_m"], ":")]),
+    com_x = [("measured", d["com_x_m"], "-"), ("desired", d["com_des_x_m"], "--"),
+             ("estimated", d["com_est_x_m"], ":")]
+    if "sole_x_m" in d:  # the demo's ground truth; a pactd log has none
+        com_x.append(("soles (true)", d["sole_x_m"], "-."))
+    figure(d, [("CoM x (m)", com_x),
                ("CoM z (m)", [("measured", d["com_z_m"], "-"), ("desired", d["com_des_z_m"], "--"),
                               ("estimated", d["com_est_z_m"], ":")])],
            out + "/com.png", "CoM tracking (state changes dotted)")

@@ -159,6 +159,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     for (int i = 0; i < 6; ++i) {
       t.momentum[i] = status.chi[i];
       t.momentum_desired[i] = status.chi_desired[i];
+      t.momentum_rate_model[i] = status.chi_rate_model[i];
     }
     t.alpha = status.alpha;
     t.V = status.V;
@@ -180,6 +181,9 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
     t.chair_force_N = c.chair_normal_force_N;
     t.base_tilt_rad = tilt_of(plant.base_pose(sim::Agent::kRobot));
+    t.sole_x_m =
+        0.5 * (plant.frame_pose(sim::Agent::kRobot, frames[site_feet[0]]).translation().x() +
+               plant.frame_pose(sim::Agent::kRobot, frames[site_feet[1]]).translation().x());
     if (t.state >= 3) {
       summary.max_foot_slip_m_s = std::max(summary.max_foot_slip_m_s, c.max_slip_m_s);
     } else if (t.time_s > 0.5) {  // after the first settling on the seat

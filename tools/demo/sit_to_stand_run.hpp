@@ -33,6 +33,7 @@ struct TickRecord {
   std::array<double, 3> com_m, com_desired_m;  // true (plant) and reference
   std::array<double, 3> com_estimated_m;       // as the controller estimates it
   std::array<double, 6> momentum, momentum_desired;
+  std::array<double, 6> momentum_rate_model;  // what the controller's model predicts
   double alpha, V;
   std::array<double, 32> robot_torque_Nm;
   std::array<double, 32> partner_torque_Nm;
@@ -40,6 +41,7 @@ struct TickRecord {
   std::array<double, 2> foot_force_z_N;
   double chair_force_N;
   double base_tilt_rad;
+  double sole_x_m;  // true mean x of the two sole frames: where the support is
 };
 
 struct StateEntry {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -63,6 +64,49 @@ inline double lowest_point_z(const ShapeSpec& s, const Eigen::Isometry3d& T) {
       return cz - ext;
     }
   }
+}
+
+// Lowest world z of the part of a collision shape whose world x lies in [x_min, x_max], from
+// points sampled on its surface (within 0.1 mm for the shapes of this model); +inf
+// if no part of it is in that range. The chair needs this: an inclined thigh is lowest at the
+// knee, beyond the chair's front edge, and a chair top there would leave the robot in the air.
+inline double lowest_point_z_within_x(const ShapeSpec& s, const Eigen::Isometry3d& T, double x_min,
+                                      double x_max) {
+  constexpr int kAround = 72, kAlong = 65;
+  double lowest = INFINITY;
+  auto consider = [&](const Eigen::Vector3d& local) {
+    const Eigen::Vector3d w = T * local;
+    if (w.x() >= x_min && w.x() <= x_max) lowest = std::min(lowest, w.z());
+  };
+  for (int i = 0; i < kAround; ++i) {
+    const double a = 2.0 * M_PI * i / kAround;
+    for (int k = 0; k < kAlong; ++k) {
+      const double u = -0.5 + static_cast<double>(k) / (kAlong - 1);  // -1/2 .. 1/2
+      switch (s.kind) {
+        case ShapeKind::kSphere: {
+          const double polar = M_PI * (u + 0.5);
+          consider(s.size_m[0] * Eigen::Vector3d(std::sin(polar) * std::cos(a),
+                                                 std::sin(polar) * std::sin(a), std::cos(polar)));
+          break;
+        }
+        case ShapeKind::kCylinder:  // axis local z, radius size_m[0], length size_m[1]
+          consider({s.size_m[0] * std::cos(a), s.size_m[0] * std::sin(a), u * s.size_m[1]});
+          break;
+        case ShapeKind::kBox:
+        default: {  // the four long edges along each axis are enough for the lowest point
+          const int axis = i % 3;
+          const double c1 = (i / 3) % 2 ? 0.5 : -0.5, c2 = (i / 6) % 2 ? 0.5 : -0.5;
+          Eigen::Vector3d q;
+          q(axis) = u * s.size_m[axis];
+          q((axis + 1) % 3) = c1 * s.size_m[(axis + 1) % 3];
+          q((axis + 2) % 3) = c2 * s.size_m[(axis + 2) % 3];
+          consider(q);
+          break;
+        }
+      }
+    }
+  }
+  return lowest;
 }
 
 }  // namespace pact::sim

@@ -127,6 +127,7 @@ class FixedRateLoop {
         break;
       case OperatorCommand::kReset:
         timer_.clear_overrun_run();
+        backend_.reset_devices();
         r = controller_.reset(sensors_) ? OperatorResult::kDone : OperatorResult::kFailed;
         break;
       case OperatorCommand::kStop:

@@ -33,6 +33,10 @@ class Backend {
   virtual Status write_robot(const RobotCommands& commands) noexcept = 0;
   virtual Status write_partner(const PartnerCommands& commands) noexcept = 0;
   virtual Clock& clock() noexcept = 0;
+  // The operator's reset, before the controller re-initializes: devices latched in a fault of
+  // their own (a drive after an EMCY) are asked to clear it. Their samples stay faulted until
+  // they confirm, so a reset on such a tick is refused and the operator resends it.
+  virtual void reset_devices() noexcept {}
 };
 
 }  // namespace pact::hal

@@ -5,7 +5,7 @@ target_include_directories(pact_canopen PUBLIC include)
 target_link_libraries(pact_canopen PRIVATE pact_warnings)
 
 # The SocketCAN side (Linux only): one CAN_RAW socket per bus.
-add_library(pact_socketcan STATIC src/socketcan_bus.cpp)
+add_library(pact_socketcan STATIC src/socketcan_bus.cpp src/node_setup.cpp)
 target_include_directories(pact_socketcan PUBLIC include)
 target_link_libraries(pact_socketcan PUBLIC pact_canopen PRIVATE pact_warnings)
 

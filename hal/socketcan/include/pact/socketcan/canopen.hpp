@@ -128,6 +128,7 @@ enum ObjectIndex : std::uint16_t {
   kObjControlword = 0x6040,
   kObjStatusword = 0x6041,
   kObjModeOfOperation = 0x6060,
+  kObjPositionLimit = 0x607D,  // sub 1 min, sub 2 max: int32, urad (CiA 402 software limits)
 };
 
 inline constexpr std::uint32_t kProtocolVersion = 1;

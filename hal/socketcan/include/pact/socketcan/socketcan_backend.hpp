@@ -6,10 +6,14 @@
 //   write_partner(), write_robot(): queue each joint's RPDO (mode, setpoint, controlword for
 //            the CiA 402 enable sequence), then SYNC on every bus, and flush: the boards act on
 //            the commands and answer at that SYNC, which the next read() takes.
-// A drive in fault is sent a fault-reset edge only when the firmware asks a joint for torque
-// or position again, which it does only after an operator's reset. Nothing allocates after
-// start(); the only system calls are the buses' reads and writes and the clock.
+// start() first configures every node by SDO (node_setup.hpp: protocol version and PDO layout
+// checked, joint limits written) and refuses to start, naming the node and the object, if one
+// does not answer or does not match. A drive in fault is sent a fault-reset edge only after
+// an operator's reset (reset_devices()). Nothing allocates after start(); the only system
+// calls are the buses' reads and writes and the clock.
 #pragma once
+
+#include <poll.h>
 
 #include <array>
 #include <cstdint>
@@ -21,6 +25,7 @@
 #include "pact/socketcan/bus_map.hpp"
 #include "pact/socketcan/emcy_class.hpp"
 #include "pact/socketcan/messages.hpp"
+#include "pact/socketcan/node_setup.hpp"
 #include "pact/socketcan/socketcan_bus.hpp"
 
 namespace pact::socketcan {
@@ -36,6 +41,7 @@ struct CanBackendSettings {
   int lost_after_ticks = 2;         // reads without a device's cyclic frame before it is lost
   int heartbeat_every_ticks = 100;  // the master's heartbeat
   int rcvbuf_bytes = 1 << 20;       // per socket: a tick's burst must not overflow it
+  NodeSetup nodes;                  // the SDO configuration at start
 };
 
 // What the backend knows of one device between ticks (plain data).
@@ -49,22 +55,26 @@ struct DeviceStatus {
   std::uint16_t age_us = 0;
   double value[10] = {};  // joint: q, dq, tau; wrench: 6; IMU: quat 4, rate 3, accel 3
   std::uint16_t last_controlword = 0;
+  bool fault_reset_requested = false;  // the operator's reset: send the fault-reset edge
+  std::uint32_t faults_seen = 0;       // every fault word this device had since start
 };
 
 // The lockstep clock of a SocketCanBackend (see CanBackendSettings::lockstep).
 class BoardsClock final : public hal::Clock {
  public:
   using AllAnswered = bool (*)(void* context) noexcept;
-  BoardsClock(void* context, AllAnswered all_answered, double timeout_s)
+  // Blocks until a frame may have arrived, at most timeout_ms.
+  using WaitForFrames = void (*)(void* context, int timeout_ms) noexcept;
+  BoardsClock(void* context, AllAnswered all_answered, WaitForFrames wait, double timeout_s)
       : context_(context),
         all_answered_(all_answered),
+        wait_(wait),
         timeout_ns_(static_cast<std::int64_t>(timeout_s * 1e9)) {}
   std::int64_t now_ns() const noexcept override { return now_ns_; }
   hal::Status sleep_until_ns(std::int64_t t_ns) noexcept override {
+    // Waiting in poll() rather than spinning leaves the CPU to the boards' emulator.
     const std::int64_t give_up = wall_.now_ns() + timeout_ns_;
-    while (!all_answered_(context_) && wall_.now_ns() < give_up) {
-      wall_.sleep_until_ns(wall_.now_ns() + 20'000);
-    }
+    while (!all_answered_(context_) && wall_.now_ns() < give_up) wait_(context_, 1);
     if (t_ns > now_ns_) now_ns_ = t_ns;
     return hal::Status::kOk;
   }
@@ -72,6 +82,7 @@ class BoardsClock final : public hal::Clock {
  private:
   void* context_;
   AllAnswered all_answered_;
+  WaitForFrames wait_;
   std::int64_t timeout_ns_;
   std::int64_t now_ns_ = 0;
   hal::posix::MonotonicClock wall_;
@@ -85,7 +96,8 @@ class SocketCanBackend final : public hal::Backend<kPartnerJoints, kRobotJoints>
   SocketCanBackend(const BusMap& map, const CanBackendSettings& settings)
       : map_(map),
         settings_(settings),
-        boards_clock_(this, &SocketCanBackend::all_answered, settings.lockstep_timeout_s) {
+        boards_clock_(this, &SocketCanBackend::all_answered, &SocketCanBackend::wait_for_frames,
+                      settings.lockstep_timeout_s) {
     for (auto& bus_nodes : device_of_) bus_nodes.fill(-1);
     for (int i = 0; i < map_.device_count; ++i) {
       devices_[i].spec = map_.devices[i];
@@ -99,6 +111,11 @@ class SocketCanBackend final : public hal::Backend<kPartnerJoints, kRobotJoints>
       if (!buses_[b].open(map_.buses[b].interface, last_error_, settings_.rcvbuf_bytes)) {
         return hal::Status::kOsError;
       }
+    }
+    // In pre-operational, before any PDO: check what each node speaks, write its limits.
+    if (!setup_nodes(buses_.data(), map_, settings_.nodes, last_error_)) {
+      for (int b = 0; b < map_.bus_count; ++b) buses_[b].close();
+      return hal::Status::kDeviceFault;
     }
     Message nmt;
     nmt.kind = MessageKind::kNmt;
@@ -167,6 +184,7 @@ class SocketCanBackend final : public hal::Backend<kPartnerJoints, kRobotJoints>
     for (int i = 0; i < map_.device_count; ++i) {
       DeviceStatus& d = devices_[i];
       d.missed_ticks = d.heard_this_tick ? 0 : d.missed_ticks + (expecting ? 1 : 0);
+      d.faults_seen |= fault_word(d);
       fill(d, s);
     }
     return hal::Status::kOk;
@@ -205,6 +223,13 @@ class SocketCanBackend final : public hal::Backend<kPartnerJoints, kRobotJoints>
     return hal::Status::kOk;
   }
 
+  // The operator's reset: every drive in fault gets the fault-reset edge from the next command
+  // on, even while the firmware commands the safe state. Its fault word clears when the drive
+  // says so (EMCY 0x0000, statusword out of fault).
+  void reset_devices() noexcept override {
+    for (int i = 0; i < map_.device_count; ++i) devices_[i].fault_reset_requested = true;
+  }
+
   hal::Clock& clock() noexcept override {
     if (settings_.lockstep) return boards_clock_;
     return clock_;
@@ -236,6 +261,14 @@ class SocketCanBackend final : public hal::Backend<kPartnerJoints, kRobotJoints>
       if (!found) return false;
     }
     return true;
+  }
+
+  // Lockstep only: poll() on every bus's socket (all_answered has drained them).
+  static void wait_for_frames(void* self, int timeout_ms) noexcept {
+    auto& b = *static_cast<SocketCanBackend*>(self);
+    std::array<pollfd, kMaxBuses> fds{};
+    for (int i = 0; i < b.map_.bus_count; ++i) fds[i] = {b.buses_[i].fd(), POLLIN, 0};
+    ::poll(fds.data(), static_cast<nfds_t>(b.map_.bus_count), timeout_ms);
   }
 
   void apply(int bus, const Message& m) noexcept {
@@ -271,6 +304,7 @@ class SocketCanBackend final : public hal::Backend<kPartnerJoints, kRobotJoints>
         break;
       case MessageKind::kJointStatus:
         d.statusword = m.status;
+        if (decode_statusword(m.status) != DriveState::kFault) d.fault_reset_requested = false;
         d.age_us = m.age_us;
         if (m.emcy_fault_word != 0) d.device_faults |= m.emcy_fault_word;
         break;
@@ -395,9 +429,11 @@ class SocketCanBackend final : public hal::Backend<kPartnerJoints, kRobotJoints>
           break;
       }
       // Damping keeps a healthy drive enabled (the safe state); a faulted one stays in fault.
+      // After the operator's reset a faulted drive is walked out of fault even while damped.
       const bool safe = j.mode == hal::JointMode::kDamping;
-      const bool active = j.mode != hal::JointMode::kIdle &&
-                          !(safe && decode_statusword(d.statusword) == DriveState::kFault);
+      const bool in_fault = decode_statusword(d.statusword) == DriveState::kFault;
+      const bool active =
+          j.mode != hal::JointMode::kIdle && (!(safe && in_fault) || d.fault_reset_requested);
       m.controlword = controlword_for(d, active);
       CanFrame f;
       if (encode(m, f)) buses_[d.spec.bus].queue(f, deadline);

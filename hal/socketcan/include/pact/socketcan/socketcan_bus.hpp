@@ -44,6 +44,8 @@ class SocketCanBus {
   bool open(const std::string& interface, std::string& error, int rcvbuf_bytes = 0);
   void close() noexcept;
   bool is_open() const noexcept { return fd_ >= 0; }
+  // The socket, for poll() by callers that wait for traffic instead of spinning.
+  int fd() const noexcept { return fd_; }
   const std::string& interface() const noexcept { return interface_; }
 
   // Reads what the socket holds (at most max_frames) into the RX ring; error frames update the

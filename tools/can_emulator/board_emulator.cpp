@@ -1,10 +1,12 @@
 #include "board_emulator.hpp"
 
 #include <linux/can/error.h>
+#include <poll.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <thread>
 #include <vector>
 
@@ -31,6 +33,15 @@ struct Board {
   bool silenced = false;
   std::uint32_t faults = 0;
   bool status_changed = true;
+  bool fault_cleared = false;
+  BoardObjects objects;
+};
+
+// A reply held back (fault injection: a late board), sent once `release_sync` is served.
+struct HeldFrame {
+  std::uint64_t release_sync;
+  int bus;
+  Message message;
 };
 
 // CiA 402 transitions on a controlword (the drive side).
@@ -48,6 +59,7 @@ void on_controlword(Board& b, std::uint16_t cw) {
       if (reset_edge) {
         b.drive = DriveState::kSwitchOnDisabled;
         b.faults = 0;
+        b.fault_cleared = true;  // CiA 301: the node then sends EMCY 0x0000 (error reset)
       }
       break;
     case DriveState::kSwitchOnDisabled:
@@ -95,6 +107,11 @@ struct BoardEmulator::Impl {
   std::vector<Board> boards;
   bool emcy_done = false, silence_done = false, bus_off_done = false, restart_done = false;
   std::uint64_t frame_index = 0;
+  std::vector<HeldFrame> held;
+  // Without SYNCs (no master yet, or a bring-up tool) the boards' heartbeat runs on their own
+  // clock, as a real node's producer heartbeat (0x1017) does: every 100 ms of wall time.
+  std::chrono::steady_clock::time_point last_sync_wall = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_idle_heartbeat = last_sync_wall;
   std::vector<hal::JointCommand> commands[2];
   std::vector<hal::JointSample> samples;
 
@@ -104,6 +121,7 @@ struct BoardEmulator::Impl {
     for (int i = 0; i < map.device_count; ++i) {
       Board b;
       b.spec = map.devices[i];
+      b.objects.rpdo_watchdog_syncs = s.rpdo_watchdog_syncs;
       boards.push_back(b);
       board_of[b.spec.bus][b.spec.node] = i;
       has_devices[b.spec.bus] = true;
@@ -118,6 +136,10 @@ BoardEmulator::~BoardEmulator() = default;
 
 double BoardEmulator::plant_time_s() const noexcept {
   return impl_->plant.time_s();
+}
+
+BoardObjects BoardEmulator::objects(int index) const {
+  return impl_->boards.at(static_cast<std::size_t>(index)).objects;
 }
 
 bool BoardEmulator::open(std::string& error) {
@@ -141,21 +163,114 @@ bool BoardEmulator::open(std::string& error) {
 
 void BoardEmulator::run(const std::atomic<bool>& stop) {
   while (!stop.load()) {
-    if (!poll()) std::this_thread::sleep_for(std::chrono::microseconds(50));
+    if (!poll()) wait_for_frames(1);
   }
+}
+
+void BoardEmulator::wait_for_frames(int timeout_ms) {
+  std::array<pollfd, kMaxBuses> fds{};
+  for (int b = 0; b < impl_->map.bus_count; ++b) fds[b] = {impl_->buses[b].fd(), POLLIN, 0};
+  ::poll(fds.data(), static_cast<nfds_t>(impl_->map.bus_count), timeout_ms);
 }
 
 namespace {
 
-void answer_sdo(Board& b, const SdoPayload& req, SdoPayload& resp) {
+float as_f32(std::uint32_t bits) {
+  float f = 0.0f;
+  std::memcpy(&f, &bits, sizeof(f));
+  return f;
+}
+std::uint32_t f32_bits(double v) {
+  const float f = static_cast<float>(v);
+  std::uint32_t u = 0;
+  std::memcpy(&u, &f, sizeof(u));
+  return u;
+}
+std::uint32_t urad(double rad) {
+  return static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(rad * 1e6)));
+}
+double rad(std::uint32_t raw) {
+  return static_cast<std::int32_t>(raw) * 1e-6;
+}
+
+constexpr std::uint32_t kAbortNoObject = 0x06020000, kAbortReadOnly = 0x06010002,
+                        kAbortNoSubindex = 0x06090011;
+
+// The writable objects of a joint board (docs/can-protocol.md); false: abort with `code`.
+bool write_object(Board& b, const SdoPayload& req, std::uint32_t& code) {
+  BoardObjects& o = b.objects;
+  const bool joint = b.spec.kind == DeviceKind::kJoint;
+  code = kAbortNoObject;
+  switch (req.index) {
+    case kObjPositionKp:
+      if (!joint) return false;
+      o.position_kp_Nm_rad = as_f32(req.value);
+      return true;
+    case kObjPositionKd:
+      if (!joint) return false;
+      o.position_kd_Nms_rad = as_f32(req.value);
+      return true;
+    case kObjTorqueLimit:
+      if (!joint) return false;
+      o.torque_limit_Nm = as_f32(req.value);
+      return true;
+    case kObjCalibrationOffset:
+      if (!joint) return false;
+      o.calibration_offset_rad = rad(req.value);
+      return true;
+    case kObjRpdoWatchdog:
+      if (!joint) return false;
+      o.rpdo_watchdog_syncs = static_cast<int>(req.value & 0xFF);
+      return true;
+    case kObjPositionLimit:
+      if (!joint) return false;
+      code = kAbortNoSubindex;
+      if (req.subindex == 1) o.position_min_rad = rad(req.value);
+      if (req.subindex == 2) o.position_max_rad = rad(req.value);
+      return req.subindex == 1 || req.subindex == 2;
+    case kObjDeviceType:
+    case kObjIdentity:
+    case kObjPdoLayout:
+    case kObjStatusword:
+      code = kAbortReadOnly;
+      return false;
+    default:
+      return false;
+  }
+}
+
+void answer_sdo(Board& b, const SdoPayload& req, SdoPayload& resp, bool wrong_version,
+                bool wrong_layout) {
   resp = {0x43, req.index, req.subindex, 0};
+  const BoardObjects& o = b.objects;
+  const bool joint = b.spec.kind == DeviceKind::kJoint;
   if (req.command == 0x40) {  // upload (read)
     switch (req.index) {
       case kObjPdoLayout:
-        resp.value = kPdoLayoutSignature;
+        resp.value = kPdoLayoutSignature + (wrong_layout ? 1 : 0);
         return;
       case kObjIdentity:
-        resp.value = req.subindex == 3 ? kProtocolVersion : 0x50414354;
+        resp.value = req.subindex == 3 ? kProtocolVersion + (wrong_version ? 1 : 0) : 0x50414354;
+        return;
+      case kObjTorqueLimit:
+        if (!joint) break;
+        resp.value = f32_bits(o.torque_limit_Nm);
+        return;
+      case kObjPositionKp:
+        if (!joint) break;
+        resp.value = f32_bits(o.position_kp_Nm_rad);
+        return;
+      case kObjPositionKd:
+        if (!joint) break;
+        resp.value = f32_bits(o.position_kd_Nms_rad);
+        return;
+      case kObjCalibrationOffset:
+        if (!joint) break;
+        resp.value = urad(o.calibration_offset_rad);
+        return;
+      case kObjPositionLimit:
+        if (!joint || (req.subindex != 1 && req.subindex != 2)) break;
+        resp.value = urad(req.subindex == 1 ? o.position_min_rad : o.position_max_rad);
         return;
       case kObjStatusword:
         resp.value = encode_statusword(b.drive);
@@ -165,17 +280,23 @@ void answer_sdo(Board& b, const SdoPayload& req, SdoPayload& resp) {
         resp.value = static_cast<std::uint32_t>(b.spec.kind);
         return;
       case kObjRpdoWatchdog:
-        resp.value = 5;
+        if (!joint) break;
+        resp.value = static_cast<std::uint32_t>(o.rpdo_watchdog_syncs);
         resp.command = 0x4F;
         return;
       default:
         break;
     }
-  } else if ((req.command & 0xE0) == 0x20) {  // expedited download (write): accepted
-    resp = {0x60, req.index, req.subindex, 0};
+  } else if ((req.command & 0xE0) == 0x20) {  // expedited download (write)
+    std::uint32_t code = 0;
+    if (write_object(b, req, code)) {
+      resp = {0x60, req.index, req.subindex, 0};
+    } else {
+      resp = {0x80, req.index, req.subindex, code};
+    }
     return;
   }
-  resp = {0x80, req.index, req.subindex, 0x06020000};  // abort: object does not exist
+  resp = {0x80, req.index, req.subindex, kAbortNoObject};  // abort: object does not exist
 }
 
 }  // namespace
@@ -233,7 +354,9 @@ bool BoardEmulator::poll() {
           Message r;
           r.kind = MessageKind::kSdoResponse;
           r.node = msg.node;
-          answer_sdo(m.boards[i], msg.sdo, r.sdo);
+          ++counters_.sdo_requests;
+          answer_sdo(m.boards[i], msg.sdo, r.sdo, i == m.faults.wrong_version_device,
+                     i == m.faults.wrong_layout_device);
           CanFrame out;
           if (encode(r, out)) bus.send(out);
           break;
@@ -244,9 +367,13 @@ bool BoardEmulator::poll() {
     }
   }
   for (int bi = 0; bi < m.map.bus_count; ++bi) {
-    if (m.has_devices[bi] && !m.sync_seen[bi] && !m.bus_off[bi]) return false;
+    if (m.has_devices[bi] && !m.sync_seen[bi] && !m.bus_off[bi]) {
+      idle_heartbeats();
+      return false;
+    }
   }
   m.sync_seen.fill(false);
+  m.last_sync_wall = std::chrono::steady_clock::now();
   ++counters_.syncs;
 
   // Fault injection due now (plant time).
@@ -293,20 +420,28 @@ bool BoardEmulator::poll() {
   for (Board& b : m.boards) {
     if (b.spec.kind != DeviceKind::kJoint) continue;
     if (b.drive == DriveState::kOperationEnabled &&
-        ++b.syncs_since_rpdo > m.settings.rpdo_watchdog_syncs) {
+        ++b.syncs_since_rpdo > b.objects.rpdo_watchdog_syncs) {
       b.drive = DriveState::kQuickStopActive;
       b.status_changed = true;
       ++counters_.watchdog_quick_stops;
     }
     hal::JointCommand c;
+    const BoardObjects& o = b.objects;
     if (b.drive == DriveState::kOperationEnabled) {
       switch (b.mode) {
-        case OperationMode::kCyclicSynchronousTorque:
-          c = {hal::JointMode::kTorque, b.target, 0.0};
+        case OperationMode::kCyclicSynchronousTorque: {
+          // The limits the master wrote at start, as a drive applies them.
+          const double limit = o.torque_limit_Nm > 0.0 ? o.torque_limit_Nm : 1e9;
+          c = {hal::JointMode::kTorque, std::clamp(b.target, -limit, limit), 0.0};
           break;
-        case OperationMode::kCyclicSynchronousPosition:
-          c = {hal::JointMode::kPosition, b.target, 0.0};
+        }
+        case OperationMode::kCyclicSynchronousPosition: {
+          const bool limited = o.position_min_rad < o.position_max_rad;
+          const double q = b.target;
+          c = {hal::JointMode::kPosition,
+               limited ? std::clamp(q, o.position_min_rad, o.position_max_rad) : q, 0.0};
           break;
+        }
         case OperationMode::kDamping:
           c = {hal::JointMode::kDamping, 0.0, b.target};
           break;
@@ -326,17 +461,53 @@ bool BoardEmulator::poll() {
   if (m.faults.delay_from_s >= 0.0 && t >= m.faults.delay_from_s && m.faults.delay_us > 0) {
     std::this_thread::sleep_for(std::chrono::microseconds(m.faults.delay_us));
   }
+  // Held replies of a late board whose time has come go out first, as the bus would carry them.
+  for (std::size_t k = 0; k < m.held.size();) {
+    if (m.held[k].release_sync <= counters_.syncs) {
+      send(m.held[k].bus, m.held[k].message);
+      m.held.erase(m.held.begin() + static_cast<std::ptrdiff_t>(k));
+    } else {
+      ++k;
+    }
+  }
+  for (Board& b : m.boards) {
+    if (!b.fault_cleared) continue;
+    b.fault_cleared = false;
+    Message e;
+    e.kind = MessageKind::kEmcy;
+    e.node = b.spec.node;
+    e.emcy_code = 0x0000;  // error reset: the fault is gone
+    CanFrame f;
+    if (encode(e, f)) m.buses[b.spec.bus].send(f);
+  }
   answer(sim::Agent::kPartner, np);
   answer(sim::Agent::kRobot, nr);
   return true;
+}
+
+void BoardEmulator::idle_heartbeats() {
+  Impl& m = *impl_;
+  const auto now = std::chrono::steady_clock::now();
+  const auto period = std::chrono::milliseconds(100);
+  if (now - m.last_sync_wall < period || now - m.last_idle_heartbeat < period) return;
+  m.last_idle_heartbeat = now;
+  for (const Board& b : m.boards) {
+    if (b.silenced || m.bus_off[b.spec.bus]) continue;
+    Message hb;
+    hb.kind = MessageKind::kHeartbeat;
+    hb.node = b.spec.node;
+    hb.nmt_state = b.nmt;
+    send(b.spec.bus, hb);
+  }
 }
 
 void BoardEmulator::send(int bus, const Message& msg) {
   Impl& m = *impl_;
   CanFrame f;
   if (!encode(msg, f)) return;
-  ++m.frame_index;
-  if (m.faults.corrupt_from_s >= 0.0 && m.plant.time_s() >= m.faults.corrupt_from_s &&
+  const bool counted = m.faults.corrupt_bus < 0 || m.faults.corrupt_bus == bus;
+  if (counted) ++m.frame_index;
+  if (counted && m.faults.corrupt_from_s >= 0.0 && m.plant.time_s() >= m.faults.corrupt_from_s &&
       m.faults.corrupt_every > 0 && m.frame_index % m.faults.corrupt_every == 0) {
     f.dlc = 5;  // a PDO with a wrong DLC: the receiver must count it and ignore it
     ++counters_.frames_corrupted;
@@ -355,14 +526,27 @@ void BoardEmulator::answer(sim::Agent agent, int n) {
       m.settings.heartbeat_every_syncs > 0 &&
       counters_.syncs % static_cast<std::uint64_t>(m.settings.heartbeat_every_syncs) == 0;
   auto clamp = [](double v, double limit) { return std::clamp(v, -limit, limit); };
+  const double t = m.plant.time_s();
   for (Board& b : m.boards) {
     if (b.spec.agent != id || b.silenced || m.bus_off[b.spec.bus]) continue;
+    // A late board's replies wait late_by_syncs SYNCs (the emulator's time is the SYNCs).
+    const bool late = m.faults.late_from_s >= 0.0 && t >= m.faults.late_from_s &&
+                      m.faults.late_by_syncs > 0 &&
+                      static_cast<int>(&b - m.boards.data()) == m.faults.late_device;
+    auto reply = [&](const Message& x) {
+      if (late) {
+        m.held.push_back(
+            {counters_.syncs + static_cast<std::uint64_t>(m.faults.late_by_syncs), b.spec.bus, x});
+      } else {
+        send(b.spec.bus, x);
+      }
+    };
     Message msg;
     msg.node = b.spec.node;
     if (heartbeat) {
       msg.kind = MessageKind::kHeartbeat;
       msg.nmt_state = b.nmt;
-      send(b.spec.bus, msg);
+      reply(msg);
     }
     if (b.nmt != NmtState::kOperational) continue;  // PDOs only when operational
     switch (b.spec.kind) {
@@ -373,7 +557,7 @@ void BoardEmulator::answer(sim::Agent agent, int n) {
         msg.value[0] = j.position_rad;
         msg.value[1] = clamp(j.velocity_rad_s, 32.7);
         msg.value[2] = clamp(j.torque_Nm, 327.0);
-        send(b.spec.bus, msg);
+        reply(msg);
         if (counters_.syncs % 10 == 0 || b.status_changed) {
           Message st;
           st.kind = MessageKind::kJointStatus;
@@ -381,7 +565,7 @@ void BoardEmulator::answer(sim::Agent agent, int n) {
           st.status = encode_statusword(b.drive);
           st.emcy_fault_word = b.faults;
           st.age_us = static_cast<std::uint16_t>(std::min<std::uint32_t>(j.age_us, 65535));
-          send(b.spec.bus, st);
+          reply(st);
           b.status_changed = false;
         }
         break;
@@ -391,26 +575,26 @@ void BoardEmulator::answer(sim::Agent agent, int n) {
         msg.kind = MessageKind::kWrenchForce;
         for (int k = 0; k < 3; ++k) msg.value[k] = clamp(w.wrench[k], 1638.0);
         msg.value[3] = clamp(w.wrench[3], 65.0);
-        send(b.spec.bus, msg);
+        reply(msg);
         msg.kind = MessageKind::kWrenchTorque;
         msg.value[0] = clamp(w.wrench[4], 65.0);
         msg.value[1] = clamp(w.wrench[5], 65.0);
         msg.value[2] = msg.value[3] = 0.0;
         msg.age_us = static_cast<std::uint16_t>(std::min<std::uint32_t>(w.age_us, 65535));
-        send(b.spec.bus, msg);
+        reply(msg);
         break;
       }
       case DeviceKind::kImu: {
         msg.kind = MessageKind::kImuOrientation;
         for (int k = 0; k < 4; ++k) msg.value[k] = imu.orientation_wxyz[k];
-        send(b.spec.bus, msg);
+        reply(msg);
         msg.kind = MessageKind::kImuRate;
         for (int k = 0; k < 3; ++k) msg.value[k] = clamp(imu.angular_velocity_rad_s[k], 32.7);
         msg.value[3] = 0.0;
-        send(b.spec.bus, msg);
+        reply(msg);
         msg.kind = MessageKind::kImuAcceleration;
         for (int k = 0; k < 3; ++k) msg.value[k] = clamp(imu.linear_acceleration_m_s2[k], 65.0);
-        send(b.spec.bus, msg);
+        reply(msg);
         break;
       }
       default:

@@ -26,8 +26,15 @@ struct FaultInjection {
   int silence_device = -1;       // index into the bus map's devices
   double corrupt_from_s = -1.0;  // from then on every corrupt_every-th frame gets a bad DLC
   int corrupt_every = 0;
-  double delay_from_s = -1.0;  // from then on replies wait this long after the SYNC
-  int delay_us = 0;
+  int corrupt_bus = -1;        // counting only this bus's frames (-1: every bus's)
+  double delay_from_s = -1.0;  // from then on replies wait this long after the SYNC (wall
+  int delay_us = 0;            // time, every board: the emulator sleeps)
+  double late_from_s = -1.0;   // from then on this board's replies go out late_by_syncs SYNCs
+  int late_device = -1;        // late (plant time: in lockstep, a wall-time delay means nothing)
+  int late_by_syncs = 0;
+  // At start (SDO): this board reports another protocol version (0x1018:3) or PDO layout.
+  int wrong_version_device = -1;
+  int wrong_layout_device = -1;
   double emcy_at_s = -1.0;  // the device raises this EMCY code and enters fault
   int emcy_device = -1;
   std::uint16_t emcy_code = 0x4310;  // over-temperature
@@ -50,6 +57,16 @@ struct EmulatorCounters {
   std::uint64_t frames_corrupted = 0;
   std::uint64_t watchdog_quick_stops = 0;
   std::uint64_t malformed_received = 0;
+  std::uint64_t sdo_requests = 0;
+};
+
+// What the master wrote into one joint board's object dictionary (by SDO), as the board uses it.
+struct BoardObjects {
+  double torque_limit_Nm = 0.0;  // 0x2003 (0: none written; the board then has no limit)
+  double position_min_rad = 0.0, position_max_rad = 0.0;       // 0x607D:1,2 (equal: none)
+  int rpdo_watchdog_syncs = 0;                                 // 0x2005
+  double position_kp_Nm_rad = 0.0, position_kd_Nms_rad = 0.0;  // 0x2001, 0x2002 (stored)
+  double calibration_offset_rad = 0.0;                         // 0x2004, added to the encoder
 };
 
 class BoardEmulator {
@@ -64,12 +81,17 @@ class BoardEmulator {
   // One pass over the buses: handles what arrived, and a whole tick if every bus has its
   // SYNC. Returns true if a tick was served.
   bool poll();
+  // Blocks until a frame arrives on some bus, at most timeout_ms (instead of spinning).
+  void wait_for_frames(int timeout_ms);
 
   const EmulatorCounters& counters() const noexcept { return counters_; }
   double plant_time_s() const noexcept;
+  // The objects of the map's device `index` (for tests: what the master configured).
+  BoardObjects objects(int index) const;
 
  private:
   void answer(sim::Agent agent, int joints);
+  void idle_heartbeats();
   void send(int bus, const socketcan::Message& m);
 
   struct Impl;

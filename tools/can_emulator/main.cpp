@@ -2,8 +2,9 @@
 //   pact_can_emulator --map FILE [--period S] [--duration S] [fault injection...]
 //   pact_can_emulator --print-map [--period S] [--prefix vcan]   (the experiment's bus map)
 // Fault injection (times in s of plant time):
-//   --silence DEVICE@T  --emcy DEVICE@T[:CODE]  --bus-off BUS@T[:FOR]  --corrupt N@T
-//   --delay US@T        (DEVICE: index in the map's device lines; BUS: index of its bus lines)
+//   --silence DEVICE@T  --emcy DEVICE@T[:CODE]  --bus-off BUS@T[:FOR]  --corrupt N@T[:BUS]
+//   --delay US@T  --late DEVICE@T:SYNCS  --wrong-version DEVICE  --wrong-layout DEVICE
+//   (DEVICE: index in the map's device lines; BUS: index of its bus lines)
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -71,9 +72,18 @@ int main(int argc, char** argv) {
       faults.bus_off_bus = static_cast<int>(x);
       faults.bus_off_at_s = at;
       if (extra > 0) faults.bus_off_for_s = extra;
-    } else if (a == "--corrupt" && parse_at(value(), x, at, nullptr)) {
+    } else if (a == "--corrupt" && parse_at(value(), x, at, &extra)) {
       faults.corrupt_every = static_cast<int>(x);
       faults.corrupt_from_s = at;
+      if (extra >= 0) faults.corrupt_bus = static_cast<int>(extra);
+    } else if (a == "--late" && parse_at(value(), x, at, &extra) && extra >= 1) {
+      faults.late_device = static_cast<int>(x);
+      faults.late_from_s = at;
+      faults.late_by_syncs = static_cast<int>(extra);
+    } else if (a == "--wrong-version" && i + 1 < argc) {
+      faults.wrong_version_device = std::atoi(value().c_str());
+    } else if (a == "--wrong-layout" && i + 1 < argc) {
+      faults.wrong_layout_device = std::atoi(value().c_str());
     } else if (a == "--delay" && parse_at(value(), x, at, nullptr)) {
       faults.delay_us = static_cast<int>(x);
       faults.delay_from_s = at;
@@ -117,7 +127,7 @@ int main(int argc, char** argv) {
               map.bus_count, period_s * 1e3);
   std::fflush(stdout);
   while (!g_stop.load()) {
-    if (!boards.poll()) std::this_thread::sleep_for(std::chrono::microseconds(50));
+    if (!boards.poll()) boards.wait_for_frames(1);
     if (duration_s > 0.0 && boards.plant_time_s() >= duration_s) break;
   }
   const auto& c = boards.counters();

@@ -121,6 +121,7 @@ RunReport run_firmware(const daemon::RuntimeConfig& c, LoopObserver* observer) {
   loop->start();
   loop->run(max_ticks);
   if (observer) observer->loop_finished();
+  target->report(report);
   report.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -166,7 +167,36 @@ std::string describe(const RunReport& r) {
       us(r.control_time.percentile_ns(0.99)), us(r.control_time.max_ns()),
       fault_names(r.faults).c_str(), static_cast<unsigned long long>(r.log_written),
       static_cast<unsigned long long>(r.log_dropped));
-  return buf;
+  std::string out = buf;
+  if (!r.buses.empty()) {
+    BusReport total;
+    std::string malformed_on;
+    for (const BusReport& b : r.buses) {
+      total.received += b.received;
+      total.malformed += b.malformed;
+      total.dropped += b.dropped;
+      total.late += b.late;
+      total.bus_off += b.bus_off;
+      if (b.malformed > 0) {
+        malformed_on += " " + b.name + ":" + std::to_string(b.malformed);
+      }
+    }
+    std::snprintf(buf, sizeof(buf),
+                  "CAN: %zu buses, frames received %llu, malformed %llu%s%s, RX drops %llu, "
+                  "late TX %llu, bus-offs %llu\n",
+                  r.buses.size(), static_cast<unsigned long long>(total.received),
+                  static_cast<unsigned long long>(total.malformed),
+                  malformed_on.empty() ? "" : " on", malformed_on.c_str(),
+                  static_cast<unsigned long long>(total.dropped),
+                  static_cast<unsigned long long>(total.late),
+                  static_cast<unsigned long long>(total.bus_off));
+    out += buf;
+  }
+  for (const DeviceFaultReport& d : r.device_faults) {
+    out += "device fault during the run: " + d.device + ": " + device_fault_names(d.faults_seen) +
+           "\n";
+  }
+  return out;
 }
 
 }  // namespace pact::daemon

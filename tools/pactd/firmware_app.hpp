@@ -25,6 +25,20 @@ class LoopObserver {
   virtual void physics_end() noexcept {}
 };
 
+// One CAN bus's counters at the end of a run (backend = socketcan).
+struct BusReport {
+  std::string name;
+  std::uint64_t received = 0, malformed = 0, dropped = 0, late = 0, bus_off = 0, restarted = 0;
+};
+
+// A device that reported a fault word at some tick of the run (hal::DeviceFault bits, OR-ed).
+struct DeviceFaultReport {
+  std::string device;  // "bus 'bus3' (vcan3) node 0x02 (joint 14 of the robot)"
+  int bus = 0;
+  int node = 0;
+  std::uint32_t faults_seen = 0;
+};
+
 struct RunReport {
   bool ok = false;                    // ran; false with `error` when it could not start
   std::string error;                  // what stopped it from starting
@@ -40,6 +54,8 @@ struct RunReport {
   firmware::LatencyHistogram control_time;  // the controller's tick alone
   std::uint64_t log_written = 0;
   std::uint64_t log_dropped = 0;
+  std::vector<BusReport> buses;                  // backend = socketcan
+  std::vector<DeviceFaultReport> device_faults;  // backend = socketcan
 };
 
 RunReport run_firmware(const daemon::RuntimeConfig& config, LoopObserver* observer = nullptr);

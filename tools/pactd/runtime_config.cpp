@@ -128,6 +128,8 @@ std::string apply(std::string_view key, std::string_view v, RuntimeConfig& c) {
     c.can.lost_after_ticks = static_cast<std::uint32_t>(n);
   } else if (key == "can.lockstep") {
     if (!parse_bool(v, c.can.lockstep)) return "expected true or false";
+  } else if (key == "can.sdo_setup") {
+    if (!parse_bool(v, c.can.sdo_setup)) return "expected true or false";
   } else if (key == "can.max_load") {
     if (!parse_double(v, 0.05, 1.0, d)) return "expected a fraction 0.05..1";
     c.can.max_load = d;
@@ -192,7 +194,8 @@ const char* runtime_config_keys() {
          "  can.map =                          the CAN bus map (backend = socketcan)\n"
          "  can.lost_after_ticks = 2           ticks without a device's PDO before it is lost\n"
          "  can.max_load = 0.70                refuse a bus map above this load on any bus\n"
-         "  can.lockstep = false               time from the boards' answers (slow emulators)\n";
+         "  can.lockstep = false               time from the boards' answers (slow emulators)\n"
+         "  can.sdo_setup = true               check and configure every node by SDO at start\n";
 }
 
 }  // namespace pact::daemon

@@ -32,6 +32,7 @@ struct CanBackendConfig {
   std::uint32_t lost_after_ticks = 2;  // reads without a device's cyclic frame: lost
   double max_load = 0.70;              // refuse a map that loads any bus beyond this
   bool lockstep = false;               // the boards own time (an emulator slower than real time)
+  bool sdo_setup = true;               // check and configure every node by SDO at start
 };
 
 struct RuntimeConfig {

@@ -2,6 +2,7 @@
 // tick rate, every bus opened through SocketCAN. The partner's driver runs as in simulation
 // (the emulator plays the partner's boards too). In builds with the simulation, the agents'
 // start anchors come from the experiment's scene, as the board emulator builds it.
+#include <algorithm>
 #include <cmath>
 
 #include "firmware_app.hpp"
@@ -26,6 +27,20 @@ class CanTarget final : public Target {
   void prepare(const Backend::Sensors& first) override { partner_.start(first); }
   firmware::ControllerConfig controller_config() const override { return controller_; }
   std::string start_error() const override { return backend_.last_error(); }
+  void report(RunReport& r) const override {
+    const socketcan::BusMap& map = backend_.map();
+    for (int b = 0; b < map.bus_count; ++b) {
+      const socketcan::BusCounters& c = backend_.bus(b).counters();
+      r.buses.push_back(
+          {map.buses[b].name, c.received, c.malformed, c.dropped, c.late, c.bus_off, c.restarted});
+    }
+    for (int i = 0; i < map.device_count; ++i) {
+      const socketcan::DeviceStatus& d = backend_.device(i);
+      if (d.faults_seen == 0) continue;
+      r.device_faults.push_back(
+          {socketcan::describe_node(map, d.spec), d.spec.bus, d.spec.node, d.faults_seen});
+    }
+  }
 
  private:
   socketcan::SocketCanBackend<kJoints, kJoints> backend_;
@@ -60,6 +75,19 @@ std::unique_ptr<Target> make_socketcan_target(const daemon::RuntimeConfig& c, st
   pc = ex.partner;
 #endif
   cc.period_s = c.period_s;
+  // What every joint board is told at start: the model's position limits and the torque
+  // limit the controller saturates at (the board's own limit is then a second line).
+  s.nodes.enabled = c.can.sdo_setup;
+  for (int j = 0; j < kJoints && j < socketcan::kMaxAgentJoints; ++j) {
+    const auto& l = model::pact_icub::kJointLimits[j];
+    socketcan::JointBoardLimits b;
+    b.torque_limit_Nm = std::min(cc.torque_limit_Nm, l.effort_Nm);
+    b.position_min_rad = l.lower_rad;
+    b.position_max_rad = l.upper_rad;
+    s.nodes.robot_joints[j] = b;
+    b.torque_limit_Nm = l.effort_Nm;  // the partner is position-controlled by its own driver
+    s.nodes.partner_joints[j] = b;
+  }
   if (!partner::parse_partner_mode(c.sim.partner.c_str(), pc.mode))
     pc.mode = partner::PartnerMode::kPassive;
   return std::make_unique<CanTarget>(map, s, cc, pc);

@@ -15,6 +15,7 @@
 namespace pact::daemon {
 
 class LoopObserver;
+struct RunReport;
 
 using Model = model::pact_icub::Model;
 inline constexpr int kJoints = Model::kNumJoints;
@@ -32,6 +33,8 @@ class Target {
   virtual firmware::ControllerConfig controller_config() const = 0;
   // Why start() failed, if the backend says (which bus, which step).
   virtual std::string start_error() const { return {}; }
+  // The backend's own counters, after the loop (buses, devices that faulted).
+  virtual void report(RunReport&) const {}
 };
 
 // The in-process ODE plant (nullptr with `error` set if this build has no simulation).

@@ -11,10 +11,25 @@ if(PACT_WITH_SIM AND NOT PACT_SANITIZE)
   target_link_libraries(hil_test PRIVATE pact_daemon pact_can_emulator_lib pact_sit_to_stand_run
     pact_log_reader pact_model_pact_icub GTest::gtest_main pact_warnings)
   list(APPEND pact_vcan_tests hil_test)
+  # The executables themselves as separate processes: pactd and the emulator (and the CAN
+  # tool). The VM puts them next to the test; natively the test finds them in the build.
+  add_executable(pactd_over_can_test pactd_over_can_test.cpp)
+  target_link_libraries(pactd_over_can_test PRIVATE pact_daemon pact_can_emulator_lib
+    pact_log_reader pact_model_pact_icub GTest::gtest_main pact_warnings)
+  target_compile_definitions(pactd_over_can_test PRIVATE
+    PACT_PACTD_EXE="$<TARGET_FILE:pactd>" PACT_EMULATOR_EXE="$<TARGET_FILE:pact_can_emulator>"
+    PACT_CAN_TOOL_EXE="$<TARGET_FILE:pact_can_tool>")
+  add_dependencies(pactd_over_can_test pactd pact_can_emulator pact_can_tool)
+  list(APPEND pact_vcan_tests pactd_over_can_test)
+  set(pact_vcan_helpers pactd pact_can_emulator pact_can_tool)
 endif()
 list(TRANSFORM pact_vcan_tests PREPEND "$<TARGET_FILE:" OUTPUT_VARIABLE files)
 list(TRANSFORM files APPEND ">")
+set(helpers "")
+foreach(h IN LISTS pact_vcan_helpers)
+  list(APPEND helpers --with "$<TARGET_FILE:${h}>")
+endforeach()
 add_test(NAME vcan.socketcan_in_vm_or_native
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan_tests.sh --cache ${CMAKE_BINARY_DIR}/vm-cache
-          ${files})
+          ${helpers} ${files})
 set_tests_properties(vcan.socketcan_in_vm_or_native PROPERTIES LABELS vcan TIMEOUT 900)

@@ -1,9 +1,12 @@
 // Hardware in the loop over vcan: the board emulator plays every board of both robots (ODE
 // plant behind it) while the firmware's own run_firmware() drives them through the SocketCAN
 // backend, in lockstep (the boards own time: this VM emulates the CPU and runs far slower than
-// real time). Checks seated balancing, a silenced board (safe state within 3 ticks), and a
-// bus-off (safe state, recovered only by the operator's reset). The wall-clock rate the VM
-// sustained is printed and recorded.
+// real time). Checks seated balancing (and the SDO configuration every board got at start), a
+// silenced board (safe state within 3 ticks), a bus-off (safe state, recovered only by the
+// operator's reset), corrupt frames (counted, ignored; a node whose every frame is corrupt is
+// lost), an EMCY (safe state, the device's fault by the code's class, until reset), a board
+// late beyond the lost threshold (lost, safe state), and a start refused for a board with
+// another protocol version or PDO layout. The wall-clock rate the VM sustained is printed.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,12 +15,14 @@
 #include <cstdio>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "board_emulator.hpp"
 #include "experiment_bus_map.hpp"
 #include "firmware_app.hpp"
 #include "log_reader.hpp"
 #include "operator_server.hpp"
+#include "pact/hal/device_fault.hpp"
 #include "pact/sim/plant.hpp"
 #include "pact_icub_algorithms.hpp"
 #include "sim_experiment.hpp"
@@ -29,8 +34,11 @@ struct HilRun {
   daemon::RunReport report;
   logs::Log log;
   emulator::EmulatorCounters boards;
+  std::vector<emulator::BoardObjects> objects;  // what each board was configured with
   double wall_s = 0.0;
 };
+
+constexpr double kPeriod_s = 0.001;
 
 // Index of a device line in the map, by its text ("joint robot l_knee").
 int device_index(const std::string& map_text, const std::string& prefix) {
@@ -50,7 +58,14 @@ int device_index(const std::string& map_text, const std::string& prefix) {
   return -1;
 }
 
-HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double reset_at_s = -1) {
+// The experiment's map as text, and the index of one device line in it.
+int experiment_device(const std::string& prefix) {
+  int buses = 0;
+  return device_index(emulator::experiment_bus_map(kPeriod_s, 0.7, "vcan", buses), prefix);
+}
+
+HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double reset_at_s = -1,
+               bool expect_start = true) {
   HilRun out;
   const std::string dir = "/tmp/pact-hil-" + std::to_string(::getpid());
   const std::string map_path = dir + ".can.conf", log_path = dir + ".log", sock = dir + ".sock";
@@ -108,8 +123,15 @@ HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double
   board_thread.join();
   if (operator_thread.joinable()) operator_thread.join();
   out.boards = boards.counters();
+  for (int i = 0; i < map.device_count; ++i) out.objects.push_back(boards.objects(i));
+  if (!expect_start) {
+    std::remove(map_path.c_str());
+    std::remove(log_path.c_str());
+    return out;
+  }
   EXPECT_TRUE(out.report.ok) << out.report.error;
   EXPECT_TRUE(logs::read_log(log_path, out.log, error)) << error;
+  std::fputs(daemon::describe(out.report).c_str(), stdout);
   std::remove(map_path.c_str());
   std::remove(log_path.c_str());
   std::printf(
@@ -137,6 +159,25 @@ TEST(Hil, SeatedBalancingOverCan) {
   const auto& end = r.log.records.back();
   EXPECT_NEAR(end.com_m[2], end.com_desired_m[2], 0.015) << "the CoM holds while seated";
   RecordProperty("ticks_per_wall_s", static_cast<int>(r.report.ticks / r.wall_s));
+
+  // Every joint board got its limits by SDO at start (socketcan_target.cpp: the model's).
+  int buses = 0;
+  const std::string map_text = emulator::experiment_bus_map(kPeriod_s, 0.7, "vcan", buses);
+  for (int j = 0; j < model::pact_icub::kNumJoints; ++j) {
+    for (const char* agent : {"robot", "partner"}) {
+      const int i = device_index(
+          map_text, std::string("joint ") + agent + " " + model::pact_icub::kJointNames[j]);
+      ASSERT_GE(i, 0);
+      const emulator::BoardObjects& o = r.objects[i];
+      const auto& l = model::pact_icub::kJointLimits[j];
+      EXPECT_NEAR(o.position_min_rad, l.lower_rad, 1e-6) << agent << " joint " << j;
+      EXPECT_NEAR(o.position_max_rad, l.upper_rad, 1e-6) << agent << " joint " << j;
+      EXPECT_GT(o.torque_limit_Nm, 0.0) << agent << " joint " << j;
+      EXPECT_LE(o.torque_limit_Nm, l.effort_Nm + 1e-3) << agent << " joint " << j;
+      EXPECT_EQ(o.rpdo_watchdog_syncs, 5);
+    }
+  }
+  EXPECT_EQ(r.report.device_faults.size(), 0u);
 }
 
 TEST(Hil, ASilencedBoardIsTheSafeStateWithinThreeTicks) {
@@ -175,6 +216,135 @@ TEST(Hil, BusOffIsSafeAndOnlyResetRecovers) {
   EXPECT_TRUE(safe_after_restart) << "the bus came back, but only a reset re-enables";
   EXPECT_GE(reset_s, 0.4) << "re-enabled at " << reset_s << " s, before the operator's reset";
   EXPECT_TRUE(enabled_at_end);
+}
+
+// Every 7th frame on bus 0 (two joint boards) gets a bad DLC: each is counted as malformed on
+// that bus and ignored. No board misses two ticks in a row (lost_after_ticks = 2), so there is
+// no safe state: isolated corruptions cost a sample one tick of age.
+TEST(Hil, CorruptFramesAreCountedOnTheirBusAndIgnored) {
+  emulator::FaultInjection f;
+  f.corrupt_bus = 0;
+  f.corrupt_every = 7;
+  f.corrupt_from_s = 0.05;
+  const HilRun r = run_hil(0.25, f);
+  EXPECT_EQ(r.report.faults, 0u);
+  EXPECT_EQ(first_fault_s(r.log), -1.0);
+  EXPECT_EQ(r.report.device_faults.size(), 0u);
+  ASSERT_GE(r.report.buses.size(), 2u);
+  EXPECT_GT(r.boards.frames_corrupted, 40u);
+  // The last tick's replies may be sent after the firmware's last read.
+  EXPECT_LE(r.report.buses[0].malformed, r.boards.frames_corrupted);
+  EXPECT_GE(r.report.buses[0].malformed + 4, r.boards.frames_corrupted);
+  for (std::size_t b = 1; b < r.report.buses.size(); ++b) {
+    EXPECT_EQ(r.report.buses[b].malformed, 0u) << r.report.buses[b].name;
+  }
+}
+
+// Every frame on bus 0 corrupt: its nodes are heard but never understood, so they are lost
+// after lost_after_ticks reads, which is the safe state.
+TEST(Hil, ANodeWhoseEveryFrameIsCorruptIsLost) {
+  emulator::FaultInjection f;
+  f.corrupt_bus = 0;
+  f.corrupt_every = 1;
+  f.corrupt_from_s = 0.1;
+  const HilRun r = run_hil(0.15, f);
+  const double t = first_fault_s(r.log);
+  ASSERT_GE(t, f.corrupt_from_s) << "a fault before the corruption";
+  EXPECT_LE((t - f.corrupt_from_s) / kPeriod_s, 3.5);
+  EXPECT_NE(r.report.faults & (1u << 7), 0u) << "kFaultDevice";
+  ASSERT_FALSE(r.report.device_faults.empty());
+  for (const auto& d : r.report.device_faults) {
+    EXPECT_EQ(d.bus, 0) << d.device;
+    EXPECT_NE(d.faults_seen & hal::kDeviceLost, 0u) << d.device;
+  }
+  EXPECT_GT(r.report.buses[0].malformed, 80u);
+}
+
+// An EMCY 0x2310 (over-current) from the left knee's board: the safe state within 3 ticks,
+// that device's fault word is its class (over-current, nothing else, no other device), and it
+// holds until the operator's reset, which walks the drive out of fault and re-enables.
+TEST(Hil, AnEmcyIsTheSafeStateByItsClassUntilReset) {
+  emulator::FaultInjection f;
+  f.emcy_device = experiment_device("joint robot l_knee");
+  ASSERT_GE(f.emcy_device, 0);
+  f.emcy_at_s = 0.1;
+  f.emcy_code = 0x2310;
+  const HilRun r = run_hil(0.35, f, /*reset_at_s=*/0.2);
+  const double t = first_fault_s(r.log);
+  ASSERT_GE(t, f.emcy_at_s) << "a fault before the EMCY";
+  EXPECT_LE((t - f.emcy_at_s) / kPeriod_s, 3.5);
+  ASSERT_EQ(r.report.device_faults.size(), 1u);
+  EXPECT_NE(r.report.device_faults[0].device.find("joint 14 of the robot"), std::string::npos)
+      << r.report.device_faults[0].device;
+  EXPECT_EQ(r.report.device_faults[0].faults_seen, hal::kDeviceOverCurrent);
+  bool safe_until_reset = true;
+  double enabled_s = -1.0;
+  for (const auto& rec : r.log.records) {
+    if (rec.time_s > t && rec.time_s < 0.199) safe_until_reset &= rec.faults != 0;
+    if (enabled_s < 0.0 && rec.time_s > t && rec.faults == 0) enabled_s = rec.time_s;
+  }
+  EXPECT_TRUE(safe_until_reset) << "the fault is latched until the operator's reset";
+  EXPECT_GE(enabled_s, 0.2) << "re-enabled at " << enabled_s << " s, before the reset";
+  EXPECT_EQ(r.log.records.back().faults, 0u) << "the reset re-enabled the robot";
+}
+
+// The left knee's replies go out 3 SYNCs late from 0.1 s on: two reads in a row without its
+// state PDO (lost_after_ticks = 2) make it lost, which is the safe state. (A board late by fewer
+// SYNCs than that is not lost: TPDOs carry no SYNC counter, so its data is then that stale.)
+TEST(Hil, ABoardLateBeyondTheLostThresholdIsLost) {
+  emulator::FaultInjection f;
+  f.late_device = experiment_device("joint robot l_knee");
+  ASSERT_GE(f.late_device, 0);
+  f.late_from_s = 0.1;
+  f.late_by_syncs = 3;
+  const HilRun r = run_hil(0.15, f);
+  const double t = first_fault_s(r.log);
+  ASSERT_GE(t, f.late_from_s) << "a fault before the board was late";
+  EXPECT_LE((t - f.late_from_s) / kPeriod_s, 3.5);
+  EXPECT_NE(r.report.faults & (1u << 7), 0u) << "kFaultDevice";
+  ASSERT_EQ(r.report.device_faults.size(), 1u);
+  EXPECT_NE(r.report.device_faults[0].device.find("joint 14 of the robot"), std::string::npos);
+  EXPECT_NE(r.report.device_faults[0].faults_seen & hal::kDeviceLost, 0u);
+}
+
+// A board reporting another protocol version, or another PDO layout: the start is refused,
+// naming the bus, the node and the object, before any PDO or SYNC.
+TEST(Hil, AWrongProtocolVersionOrPdoLayoutRefusesTheStart) {
+  const int knee = experiment_device("joint robot l_knee");
+  ASSERT_GE(knee, 0);
+  // Its bus and node, as the map places it ("joint robot l_knee bus7 1").
+  int buses = 0;
+  const std::string map_text = emulator::experiment_bus_map(kPeriod_s, 0.7, "vcan", buses);
+  const std::size_t at = map_text.find("joint robot l_knee ");
+  ASSERT_NE(at, std::string::npos);
+  char bus[16] = {};
+  int node = 0;
+  ASSERT_EQ(std::sscanf(map_text.c_str() + at, "joint robot l_knee %15s %d", bus, &node), 2);
+  char where[96];
+  std::snprintf(where, sizeof(where),
+                "bus '%s' (vcan%s) node 0x%02X (joint 14 of the robot): ", bus, bus + 3, node);
+  emulator::FaultInjection f;
+  f.wrong_layout_device = knee;
+  HilRun r = run_hil(0.1, f, -1, /*expect_start=*/false);
+  EXPECT_FALSE(r.report.ok);
+  EXPECT_NE(r.report.error.find(std::string(where) +
+                                "object 0x2100:0 (PDO layout) reads 0x50410002, expected "
+                                "0x50410001"),
+            std::string::npos)
+      << r.report.error;
+  EXPECT_EQ(r.boards.syncs, 0u) << "refused before the first SYNC";
+  std::printf("refused: %s\n", r.report.error.c_str());
+
+  f = {};
+  f.wrong_version_device = knee;
+  r = run_hil(0.1, f, -1, /*expect_start=*/false);
+  EXPECT_FALSE(r.report.ok);
+  EXPECT_NE(r.report.error.find(std::string(where) +
+                                "object 0x1018:3 (protocol version) reads 0x00000002, "
+                                "expected 0x00000001"),
+            std::string::npos)
+      << r.report.error;
+  std::printf("refused: %s\n", r.report.error.c_str());
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Runs test binaries that need a kernel CAN stack with vcan interfaces vcan0..vcan31.
-#   run_vcan_tests.sh --cache DIR TEST_BINARY...
+#   run_vcan_tests.sh --cache DIR [--with PROGRAM]... TEST_BINARY...
+# --with: a program the tests start as a separate process (pactd, the emulator); in the VM it
+# goes next to the tests, with its shared libraries, and is not run as a test itself.
 # On a host whose kernel has vcan, natively (as root). Otherwise inside a small qemu VM with
 # Debian's stock kernel, which has vcan as a module: the kernel package is downloaded (not
 # installed) with apt-get and unpacked into DIR; its uncompressed ELF is booted directly (PVH
@@ -10,6 +12,8 @@ set -euo pipefail
 
 CACHE=""
 if [ "${1:-}" = "--cache" ]; then CACHE="$2"; shift 2; fi
+HELPERS=()
+while [ "${1:-}" = "--with" ]; do HELPERS+=("$2"); shift 2; done
 [ $# -gt 0 ] && [ -n "$CACHE" ] || { echo "usage: $0 --cache DIR TEST..." >&2; exit 2; }
 TESTS=("$@")
 INTERFACES=()
@@ -116,6 +120,7 @@ for t in "${TESTS[@]}"; do
   copy_with_libs "$work/tree" "$t" "/tests/$(basename "$t")"
   basename "$t" >>"$work/tree/tests/list"
 done
+for h in "${HELPERS[@]}"; do copy_with_libs "$work/tree" "$h" "/tests/$(basename "$h")"; done
 (cd "$work/tree" && find . | cpio -o -H newc 2>/dev/null | gzip -1) >"$work/tests.cpio.gz"
 cat "$CACHE/base.cpio.gz" "$work/tests.cpio.gz" >"$work/initrd.gz"
 

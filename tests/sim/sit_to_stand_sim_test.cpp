@@ -29,17 +29,17 @@ void expect_balanced_seated(const RunSummary& r) {
 
 TEST(SitToStandSim, BalancesSeatedWithThePartnerHoldingTheBar) {
   RunOptions o;
-  o.partner = PartnerMode::kPassive;
+  o.experiment.partner = PartnerMode::kPassive;
   o.duration_s = 3.0;
   expect_balanced_seated(pact::demo::run_sit_to_stand(o));
 }
 
 TEST(SitToStandSim, BalancesSeatedWithFivePercentMassErrorAndSensorNoise) {
   RunOptions o;
-  o.partner = PartnerMode::kPassive;
+  o.experiment.partner = PartnerMode::kPassive;
   o.duration_s = 3.0;
-  o.robot_mass_error = 0.05;
-  o.sensor_noise = true;
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.sensor_noise = true;
   expect_balanced_seated(pact::demo::run_sit_to_stand(o));
 }
 
@@ -109,7 +109,7 @@ TEST(SitToStandSim, DISABLED_StandsUpWithHelpWithinTwentySeconds) {
 
 TEST(SitToStandSim, APassivePartnerNeverTriggersTheMove) {
   RunOptions o;
-  o.partner = PartnerMode::kPassive;
+  o.experiment.partner = PartnerMode::kPassive;
   o.duration_s = 3.5;
   const RunSummary r = pact::demo::run_sit_to_stand(o);
   ASSERT_EQ(r.states.size(), 1u);

@@ -49,9 +49,10 @@ bool write_csv(const RunSummary& run, const std::string& path) {
 }
 
 void print_summary(const RunOptions& o, const RunSummary& r, const std::string& out_dir) {
-  std::printf("sit-to-stand, %s controller, %s partner, %.1f s simulated%s%s\n", to_string(o.mode),
-              partner::to_string(o.partner), o.duration_s, o.sensor_noise ? ", sensor noise" : "",
-              o.robot_mass_error > 0.0 ? ", model mass error" : "");
+  std::printf("sit-to-stand, %s controller, %s partner, %.1f s simulated%s%s\n",
+              to_string(o.experiment.mode), partner::to_string(o.experiment.partner), o.duration_s,
+              o.experiment.sensor_noise ? ", sensor noise" : "",
+              o.experiment.robot_mass_error > 0.0 ? ", model mass error" : "");
   std::printf("  states reached:");
   for (const StateEntry& e : r.states) std::printf("  %d at %.3f s", e.state, e.time_s);
   std::printf("\n  %s", r.stood_up ? "stood up" : "did NOT stand up");
@@ -119,8 +120,8 @@ int run_comparison(const RunOptions& base) {
        {ControlMode::kPartnerAware, ControlMode::kCancel, ControlMode::kRobotOnly}) {
     for (PartnerMode p : {PartnerMode::kHelping, PartnerMode::kPassive, PartnerMode::kOpposing}) {
       RunOptions o = base;
-      o.mode = m;
-      o.partner = p;
+      o.experiment.mode = m;
+      o.experiment.partner = p;
       o.keep_records = false;
       o.progress = false;
       const RunSummary r = run_sit_to_stand(o);

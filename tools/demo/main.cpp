@@ -37,10 +37,11 @@ int main(int argc, char** argv) {
       out = v;
     } else if (a == "--mode") {
       const char* v = value();
-      if (!v || !pact::demo::parse_control_mode(v, o.mode)) return usage("bad --mode");
+      if (!v || !pact::demo::parse_control_mode(v, o.experiment.mode)) return usage("bad --mode");
     } else if (a == "--partner") {
       const char* v = value();
-      if (!v || !pact::partner::parse_partner_mode(v, o.partner)) return usage("bad --partner");
+      if (!v || !pact::partner::parse_partner_mode(v, o.experiment.partner))
+        return usage("bad --partner");
     } else if (a == "--duration") {
       const char* v = value();
       char* end = nullptr;
@@ -49,16 +50,17 @@ int main(int argc, char** argv) {
     } else if (a == "--mass-error") {
       const char* v = value();
       char* end = nullptr;
-      o.robot_mass_error = v ? std::strtod(v, &end) : -1.0;
-      if (!v || *end != '\0' || o.robot_mass_error < 0.0 || o.robot_mass_error > 0.5) {
+      o.experiment.robot_mass_error = v ? std::strtod(v, &end) : -1.0;
+      if (!v || *end != '\0' || o.experiment.robot_mass_error < 0.0 ||
+          o.experiment.robot_mass_error > 0.5) {
         return usage("bad --mass-error (a fraction, 0 to 0.5)");
       }
     } else if (a == "--noise") {
-      o.sensor_noise = true;
+      o.experiment.sensor_noise = true;
     } else if (a == "--delay") {
-      o.one_tick_delay = true;
+      o.experiment.one_tick_delay = true;
     } else if (a == "--no-bar") {
-      o.bar = false;
+      o.experiment.bar = false;
     } else if (a == "--compare") {
       compare = true;
     } else {

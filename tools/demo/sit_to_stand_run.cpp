@@ -11,7 +11,6 @@
 #include "pact/sim/plant.hpp"
 #include "pact/sim/sim_backend.hpp"
 #include "pact_icub_algorithms.hpp"
-#include "sim_experiment.hpp"
 
 namespace pact::demo {
 
@@ -101,14 +100,7 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
 }  // namespace
 
 RunSummary run_sit_to_stand(const RunOptions& o) {
-  ExperimentOptions eo;
-  eo.mode = o.mode;
-  eo.partner = o.partner;
-  eo.robot_mass_error = o.robot_mass_error;
-  eo.sensor_noise = o.sensor_noise;
-  eo.one_tick_delay = o.one_tick_delay;
-  eo.bar = o.bar;
-  const SimExperiment e = make_sim_experiment(eo);
+  const SimExperiment e = make_sim_experiment(o.experiment);
   const sim::Scene& scene = e.scene;
   const sim::PlantConfig& pc = e.plant;
   sim::Plant plant(scene, pc);

@@ -10,17 +10,13 @@
 
 #include "control/partner_aware_law.hpp"
 #include "partner/partner_driver.hpp"
+#include "sim_experiment.hpp"
 
 namespace pact::demo {
 
 struct RunOptions {
-  firmware::ControlMode mode = firmware::ControlMode::kPartnerAware;
-  partner::PartnerMode partner = partner::PartnerMode::kHelping;
+  ExperimentOptions experiment;  // modes, model error, sensor imperfections, bar
   double duration_s = 20.0;
-  double robot_mass_error = 0.0;  // the plant's links differ from the controller's model
-  bool sensor_noise = false;
-  bool one_tick_delay = false;
-  bool bar = true;  // false: no bar, the partner stands apart (and is not modelled as coupled)
   bool keep_records = true;
   bool progress = false;  // a progress line on stderr
 };

@@ -8,7 +8,10 @@
 
 #include "runtime/operator_command.hpp"
 
-namespace pact::firmware {
+namespace pact::daemon {
+
+using firmware::OperatorCommand;
+using firmware::OperatorResult;
 
 enum class OperatorRequest : std::uint8_t { kInvalid, kCommand, kStatus, kHelp };
 
@@ -69,4 +72,4 @@ inline const char* to_string(OperatorResult r) {
   return "pending";
 }
 
-}  // namespace pact::firmware
+}  // namespace pact::daemon

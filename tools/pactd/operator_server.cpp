@@ -114,14 +114,14 @@ void OperatorServer::serve() {
 
 std::string OperatorServer::handle(const std::string& line) {
   firmware::OperatorCommand command = firmware::OperatorCommand::kNone;
-  switch (firmware::parse_operator_line(line, command)) {
-    case firmware::OperatorRequest::kStatus:
+  switch (parse_operator_line(line, command)) {
+    case OperatorRequest::kStatus:
       return status_line();
-    case firmware::OperatorRequest::kHelp:
+    case OperatorRequest::kHelp:
       return "ok help commands: start stop reset estop shutdown status help";
-    case firmware::OperatorRequest::kInvalid:
+    case OperatorRequest::kInvalid:
       return "error unknown request '" + line + "' (try: help)";
-    case firmware::OperatorRequest::kCommand:
+    case OperatorRequest::kCommand:
       break;
   }
   const std::uint32_t seq = mailbox_.post(command);
@@ -130,15 +130,15 @@ std::string OperatorServer::handle(const std::string& line) {
   firmware::OperatorResult r = firmware::OperatorResult::kPending;
   while ((r = mailbox_.result(seq, &tick)) == firmware::OperatorResult::kPending) {
     if (std::chrono::steady_clock::now() > deadline) {
-      return std::string("error ") + firmware::to_string(command) +
+      return std::string("error ") + daemon::to_string(command) +
              ": the loop did not take the request within 2 s (is it running?)";
     }
     std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
   if (r != firmware::OperatorResult::kDone) {
-    return std::string("error ") + firmware::to_string(command) + ": " + firmware::to_string(r);
+    return std::string("error ") + daemon::to_string(command) + ": " + daemon::to_string(r);
   }
-  return std::string("ok ") + firmware::to_string(command) + " tick=" + std::to_string(tick);
+  return std::string("ok ") + daemon::to_string(command) + " tick=" + std::to_string(tick);
 }
 
 std::string OperatorServer::status_line() {

@@ -8,6 +8,7 @@ endfunction()
 
 pact_can_test(messages_test)
 pact_can_test(bus_map_test)
+pact_can_test(sdo_value_test)
 
 add_executable(candump_line_test candump_line_test.cpp)
 target_link_libraries(candump_line_test PRIVATE pact_candump GTest::gtest_main pact_warnings)

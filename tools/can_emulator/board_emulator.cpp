@@ -13,6 +13,7 @@
 #include "pact/hal/device_fault.hpp"
 #include "pact/socketcan/canopen.hpp"
 #include "pact/socketcan/messages.hpp"
+#include "pact/socketcan/sdo_value.hpp"
 
 namespace pact::emulator {
 
@@ -175,24 +176,6 @@ void BoardEmulator::wait_for_frames(int timeout_ms) {
 
 namespace {
 
-float as_f32(std::uint32_t bits) {
-  float f = 0.0f;
-  std::memcpy(&f, &bits, sizeof(f));
-  return f;
-}
-std::uint32_t f32_bits(double v) {
-  const float f = static_cast<float>(v);
-  std::uint32_t u = 0;
-  std::memcpy(&u, &f, sizeof(u));
-  return u;
-}
-std::uint32_t urad(double rad) {
-  return static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(rad * 1e6)));
-}
-double rad(std::uint32_t raw) {
-  return static_cast<std::int32_t>(raw) * 1e-6;
-}
-
 constexpr std::uint32_t kAbortNoObject = 0x06020000, kAbortReadOnly = 0x06010002,
                         kAbortNoSubindex = 0x06090011;
 
@@ -204,19 +187,19 @@ bool write_object(Board& b, const SdoPayload& req, std::uint32_t& code) {
   switch (req.index) {
     case kObjPositionKp:
       if (!joint) return false;
-      o.position_kp_Nm_rad = as_f32(req.value);
+      o.position_kp_Nm_rad = sdo_to_f32(req.value);
       return true;
     case kObjPositionKd:
       if (!joint) return false;
-      o.position_kd_Nms_rad = as_f32(req.value);
+      o.position_kd_Nms_rad = sdo_to_f32(req.value);
       return true;
     case kObjTorqueLimit:
       if (!joint) return false;
-      o.torque_limit_Nm = as_f32(req.value);
+      o.torque_limit_Nm = sdo_to_f32(req.value);
       return true;
     case kObjCalibrationOffset:
       if (!joint) return false;
-      o.calibration_offset_rad = rad(req.value);
+      o.calibration_offset_rad = sdo_to_rad(req.value);
       return true;
     case kObjRpdoWatchdog:
       if (!joint) return false;
@@ -225,8 +208,8 @@ bool write_object(Board& b, const SdoPayload& req, std::uint32_t& code) {
     case kObjPositionLimit:
       if (!joint) return false;
       code = kAbortNoSubindex;
-      if (req.subindex == 1) o.position_min_rad = rad(req.value);
-      if (req.subindex == 2) o.position_max_rad = rad(req.value);
+      if (req.subindex == 1) o.position_min_rad = sdo_to_rad(req.value);
+      if (req.subindex == 2) o.position_max_rad = sdo_to_rad(req.value);
       return req.subindex == 1 || req.subindex == 2;
     case kObjDeviceType:
     case kObjIdentity:
@@ -254,23 +237,23 @@ void answer_sdo(Board& b, const SdoPayload& req, SdoPayload& resp, bool wrong_ve
         return;
       case kObjTorqueLimit:
         if (!joint) break;
-        resp.value = f32_bits(o.torque_limit_Nm);
+        resp.value = sdo_from_f32(o.torque_limit_Nm);
         return;
       case kObjPositionKp:
         if (!joint) break;
-        resp.value = f32_bits(o.position_kp_Nm_rad);
+        resp.value = sdo_from_f32(o.position_kp_Nm_rad);
         return;
       case kObjPositionKd:
         if (!joint) break;
-        resp.value = f32_bits(o.position_kd_Nms_rad);
+        resp.value = sdo_from_f32(o.position_kd_Nms_rad);
         return;
       case kObjCalibrationOffset:
         if (!joint) break;
-        resp.value = urad(o.calibration_offset_rad);
+        resp.value = sdo_from_rad(o.calibration_offset_rad);
         return;
       case kObjPositionLimit:
         if (!joint || (req.subindex != 1 && req.subindex != 2)) break;
-        resp.value = urad(req.subindex == 1 ? o.position_min_rad : o.position_max_rad);
+        resp.value = sdo_from_rad(req.subindex == 1 ? o.position_min_rad : o.position_max_rad);
         return;
       case kObjStatusword:
         resp.value = encode_statusword(b.drive);

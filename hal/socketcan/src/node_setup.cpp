@@ -9,6 +9,7 @@
 
 #include "pact/socketcan/canopen.hpp"
 #include "pact/socketcan/messages.hpp"
+#include "pact/socketcan/sdo_value.hpp"
 
 namespace pact::socketcan {
 
@@ -30,17 +31,6 @@ struct Transfer {
   bool done = false;
   SdoPayload response;
 };
-
-std::uint32_t f32_bits(double v) {
-  const float f = static_cast<float>(v);
-  std::uint32_t u = 0;
-  std::memcpy(&u, &f, sizeof(u));
-  return u;
-}
-
-std::uint32_t urad(double rad) {
-  return static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(rad * 1e6)));
-}
 
 std::string hex(std::uint32_t v, int digits) {
   char b[16];
@@ -176,11 +166,11 @@ bool setup_nodes(SocketCanBus* buses, const BusMap& map, const NodeSetup& setup,
     const JointBoardLimits& l =
         d.agent == AgentId::kRobot ? setup.robot_joints[d.index] : setup.partner_joints[d.index];
     if (l.torque_limit_Nm > 0.0) {
-      write(kObjTorqueLimit, 0, "torque limit", f32_bits(l.torque_limit_Nm), 4);
+      write(kObjTorqueLimit, 0, "torque limit", sdo_from_f32(l.torque_limit_Nm), 4);
     }
     if (l.position_min_rad < l.position_max_rad) {
-      write(kObjPositionLimit, 1, "position limit, min", urad(l.position_min_rad), 4);
-      write(kObjPositionLimit, 2, "position limit, max", urad(l.position_max_rad), 4);
+      write(kObjPositionLimit, 1, "position limit, min", sdo_from_rad(l.position_min_rad), 4);
+      write(kObjPositionLimit, 2, "position limit, max", sdo_from_rad(l.position_max_rad), 4);
     }
     if (setup.rpdo_watchdog_syncs > 0) {
       write(kObjRpdoWatchdog, 0, "RPDO watchdog",

@@ -150,6 +150,15 @@ double first_fault_s(const logs::Log& log) {
   return -1.0;
 }
 
+// The safe state came no earlier than the injected fault at from_s and at most 3 ticks (and
+// the rounding of a tick) after it. Returns the safe state's time.
+double expect_safe_within_three_ticks(const logs::Log& log, double from_s) {
+  const double t = first_fault_s(log);
+  EXPECT_GE(t, from_s) << "a fault before the injected one";
+  EXPECT_LE((t - from_s) / kPeriod_s, 3.5) << "safe state at " << t << " s";
+  return t;
+}
+
 TEST(Hil, SeatedBalancingOverCan) {
   const HilRun r = run_hil(0.5, {});
   EXPECT_EQ(r.report.ticks, 500u);
@@ -181,20 +190,15 @@ TEST(Hil, SeatedBalancingOverCan) {
 }
 
 TEST(Hil, ASilencedBoardIsTheSafeStateWithinThreeTicks) {
-  int buses = 0;
-  const std::string map_text = emulator::experiment_bus_map(0.001, 0.7, "vcan", buses);
   emulator::FaultInjection f;
-  f.silence_device = device_index(map_text, "joint robot l_knee");
+  f.silence_device = experiment_device("joint robot l_knee");
   ASSERT_GE(f.silence_device, 0);
   f.silence_at_s = 0.2;
   const HilRun r = run_hil(0.35, f);
-  const double t = first_fault_s(r.log);
-  ASSERT_GE(t, f.silence_at_s) << "a fault before the board was silenced";
-  const double ticks_late = (t - f.silence_at_s) / 0.001;
+  const double t = expect_safe_within_three_ticks(r.log, f.silence_at_s);
   std::printf("silenced at %.3f s, safe state at %.3f s (%.0f ticks)\n", f.silence_at_s, t,
-              ticks_late);
-  EXPECT_LE(ticks_late, 3.5);
-  EXPECT_NE(r.report.faults & (1u << 7), 0u) << "kFaultDevice";
+              (t - f.silence_at_s) / kPeriod_s);
+  EXPECT_NE(r.report.faults & firmware::kFaultDevice, 0u);
 }
 
 TEST(Hil, BusOffIsSafeAndOnlyResetRecovers) {
@@ -203,9 +207,7 @@ TEST(Hil, BusOffIsSafeAndOnlyResetRecovers) {
   f.bus_off_at_s = 0.15;
   f.bus_off_for_s = 0.1;  // restarted at 0.25 s
   const HilRun r = run_hil(0.6, f, /*reset_at_s=*/0.4);
-  const double t = first_fault_s(r.log);
-  ASSERT_GE(t, f.bus_off_at_s) << "a fault before the bus-off";
-  EXPECT_LE((t - f.bus_off_at_s) / 0.001, 3.5);
+  expect_safe_within_three_ticks(r.log, f.bus_off_at_s);
   bool safe_after_restart = false, enabled_at_end = false;
   double reset_s = -1.0;
   for (const auto& rec : r.log.records) {
@@ -248,10 +250,8 @@ TEST(Hil, ANodeWhoseEveryFrameIsCorruptIsLost) {
   f.corrupt_every = 1;
   f.corrupt_from_s = 0.1;
   const HilRun r = run_hil(0.15, f);
-  const double t = first_fault_s(r.log);
-  ASSERT_GE(t, f.corrupt_from_s) << "a fault before the corruption";
-  EXPECT_LE((t - f.corrupt_from_s) / kPeriod_s, 3.5);
-  EXPECT_NE(r.report.faults & (1u << 7), 0u) << "kFaultDevice";
+  expect_safe_within_three_ticks(r.log, f.corrupt_from_s);
+  EXPECT_NE(r.report.faults & firmware::kFaultDevice, 0u);
   ASSERT_FALSE(r.report.device_faults.empty());
   for (const auto& d : r.report.device_faults) {
     EXPECT_EQ(d.bus, 0) << d.device;
@@ -270,9 +270,7 @@ TEST(Hil, AnEmcyIsTheSafeStateByItsClassUntilReset) {
   f.emcy_at_s = 0.1;
   f.emcy_code = 0x2310;
   const HilRun r = run_hil(0.35, f, /*reset_at_s=*/0.2);
-  const double t = first_fault_s(r.log);
-  ASSERT_GE(t, f.emcy_at_s) << "a fault before the EMCY";
-  EXPECT_LE((t - f.emcy_at_s) / kPeriod_s, 3.5);
+  const double t = expect_safe_within_three_ticks(r.log, f.emcy_at_s);
   ASSERT_EQ(r.report.device_faults.size(), 1u);
   EXPECT_NE(r.report.device_faults[0].device.find("joint 14 of the robot"), std::string::npos)
       << r.report.device_faults[0].device;
@@ -298,10 +296,8 @@ TEST(Hil, ABoardLateBeyondTheLostThresholdIsLost) {
   f.late_from_s = 0.1;
   f.late_by_syncs = 3;
   const HilRun r = run_hil(0.15, f);
-  const double t = first_fault_s(r.log);
-  ASSERT_GE(t, f.late_from_s) << "a fault before the board was late";
-  EXPECT_LE((t - f.late_from_s) / kPeriod_s, 3.5);
-  EXPECT_NE(r.report.faults & (1u << 7), 0u) << "kFaultDevice";
+  expect_safe_within_three_ticks(r.log, f.late_from_s);
+  EXPECT_NE(r.report.faults & firmware::kFaultDevice, 0u);
   ASSERT_EQ(r.report.device_faults.size(), 1u);
   EXPECT_NE(r.report.device_faults[0].device.find("joint 14 of the robot"), std::string::npos);
   EXPECT_NE(r.report.device_faults[0].faults_seen & hal::kDeviceLost, 0u);

@@ -48,6 +48,16 @@ struct CopBox {
   double x_min = -0.05, x_max = 0.05, y_min = -0.045, y_max = 0.05;
 };
 
+// The QP the law is solved as on the feet (see SitToStandController::solve_on_feet).
+struct QpSettings {
+  double friction_coefficient = 0.3;      // the controller's, under the plant's 1/3
+  double min_normal_force_N = 5.0;        // per sole
+  double range_horizon_s = 0.1;           // a joint must be able to stop within its range in this
+  double range_margin_rad = 0.05;         // ... short of its stop
+  double range_accel_cap_rad_s2 = 200.0;  // bounds beyond this are not near a stop: left out
+  int max_iterations = 200;
+};
+
 struct ControllerConfig {
   double period_s = 0.001;
   ControlMode mode = ControlMode::kPartnerAware;
@@ -60,7 +70,11 @@ struct ControllerConfig {
   // at zero while the CoM moves forward, the centroidal angular momentum allows only
   // counter-rotations (pelvis forward, chest back) and the CoM stayed 10 cm behind its target.
   double lean_angular_weight = 0.0;
-  // On the feet, saturate the ankles at the torque the sole can react within cop_box_m.
+  // On the feet, solve the law as a QP with the soles' friction and CoP limits, the torque
+  // limits and the joint ranges. Off: saturate the ankles at the torque the sole can react
+  // within cop_box_m (cop_guard) and re-solve for the joints over their limits.
+  bool contact_qp = true;
+  QpSettings qp{};
   bool cop_guard = true;
   CopBox cop_box_m{};
   // Rounds of re-solving the law with the saturated joints held at their limits (0: clip only).

@@ -11,6 +11,7 @@
 #include "control/contact_set.hpp"
 #include "control/controller_config.hpp"
 #include "control/coupled_dynamics.hpp"
+#include "control/dual_active_set_qp.hpp"
 #include "control/momentum_task.hpp"
 #include "control/partner_aware_law.hpp"
 #include "control/sensor_check.hpp"
@@ -116,6 +117,8 @@ class SitToStandController {
   }
 
   std::uint32_t faults() const noexcept { return faults_; }
+  // Ticks on the feet whose QP ended infeasible or unfinished (its last iterate was used).
+  std::uint64_t qp_failures() const noexcept { return qp_failures_; }
   const SitToStand& state_machine() const noexcept { return machine_; }
   const typename ModelR::Data& robot_data() const noexcept { return dR_; }
   const typename ModelH::Data& partner_data() const noexcept { return dH_; }
@@ -172,24 +175,13 @@ class SitToStandController {
                  task_.desired_rate(), task_.integral(), tau_0, weight_inv, tau, terms_);
 
     JointsR limit = torque_limit_;
-    if (config_.cop_guard && robot_contacts_ == RobotContacts::kFeet) limit_ankles_to_cop(s, limit);
-    // Saturation without losing the task: a joint over its limit is held at the limit and the
-    // law is solved again for the others (an active set, config_.saturation_resolves rounds), so
-    // that when the CoP guard caps the ankles, hips and torso make up the momentum rate.
     limited_ = 0;
-    for (int round = 0; round < config_.saturation_resolves; ++round) {
-      bool over = false;
-      for (int j = 0; j < kNR; ++j) {
-        if (!std::isfinite(tau(j)) || (limited_ >> j & 1u) || std::abs(tau(j)) <= limit(j))
-          continue;
-        tau_0(j) = std::copysign(limit(j), tau(j));
-        weight_inv(j) = 0.0;
-        limited_ |= 1u << j;
-        over = true;
-      }
-      if (!over) break;
-      law_.compute(config_.mode, leaning ? lean_law_ : config_.law, A, b_H, c, task_.error(),
-                   task_.desired_rate(), task_.integral(), tau_0, weight_inv, tau, terms_);
+    if (config_.contact_qp && robot_contacts_ == RobotContacts::kFeet) {
+      solve_on_feet(s, tau_0, weight_inv, tau);
+    } else {
+      if (config_.cop_guard && robot_contacts_ == RobotContacts::kFeet)
+        limit_ankles_to_cop(s, limit);
+      resolve_saturated(A, b_H, c, leaning, limit, tau_0, weight_inv, tau);
     }
     for (int j = 0; j < kNR; ++j) {
       if (!std::isfinite(tau(j))) {
@@ -207,6 +199,119 @@ class SitToStandController {
     coupled_.contact_wrenches(tau, wrenches_);
     chi_rate_model_.noalias() = A * tau;
     chi_rate_model_ += b_H + c;
+  }
+
+  // Saturation without losing the task: a joint over its limit is held at the limit and the
+  // law is solved again for the others (an active set, config_.saturation_resolves rounds), so
+  // that when the CoP guard caps the ankles, hips and torso make up the momentum rate.
+  void resolve_saturated(const Eigen::Matrix<double, 6, kNR>& A, const Vector6& b_H,
+                         const Vector6& c, bool leaning, const JointsR& limit, JointsR tau_0,
+                         JointsR weight_inv, JointsR& tau) noexcept {
+    for (int round = 0; round < config_.saturation_resolves; ++round) {
+      bool over = false;
+      for (int j = 0; j < kNR; ++j) {
+        if (!std::isfinite(tau(j)) || (limited_ >> j & 1u) || std::abs(tau(j)) <= limit(j))
+          continue;
+        tau_0(j) = std::copysign(limit(j), tau(j));
+        weight_inv(j) = 0.0;
+        limited_ |= 1u << j;
+        over = true;
+      }
+      if (!over) break;
+      law_.compute(config_.mode, leaning ? lean_law_ : config_.law, A, b_H, c, task_.error(),
+                   task_.desired_rate(), task_.integral(), tau_0, weight_inv, tau, terms_);
+    }
+  }
+
+  // On the feet, the law as a QP (the authors solved theirs as one; the paper's law alone has
+  // no contact or joint limits):
+  //   min |Delta tau + bracket|^2 + lambda^2 (tau - tau_0)^T W^-1 (tau - tau_0)
+  // whose unconstrained minimizer is the law's damped weighted pseudo-inverse, subject to each
+  // sole's wrench in its friction pyramid and CoP box, the torque limits, and each joint's
+  // acceleration keeping it inside its range over a short horizon. An end stop's torque is not
+  // in the model: every fall before this hit one (ankles, torso, knees) and the model's
+  // prediction failed from there.
+  void solve_on_feet(const Sensors& s, const JointsR& tau_0, const JointsR& weight_inv,
+                     JointsR& tau) noexcept {
+    const auto& D = law_.Delta();
+    const double lambda = std::max(config_.law.pinv_damping, 1e-3);
+    JointsR w_posture;
+    for (int j = 0; j < kNR; ++j) w_posture(j) = lambda * lambda / std::max(weight_inv(j), 1e-6);
+    Eigen::Matrix<double, kNR, kNR> P;
+    P.noalias() = D.transpose() * D;
+    P.diagonal() += w_posture;
+    JointsR q;
+    q.noalias() = D.transpose() * terms_.bracket;
+    q -= w_posture.cwiseProduct(tau_0);
+
+    qp_.clear();
+    add_sole_limits();
+    for (int j = 0; j < kNR; ++j) {
+      qp_.add(JointsR::Unit(j), -torque_limit_(j));
+      qp_.add(-JointsR::Unit(j), -torque_limit_(j));
+    }
+    add_joint_range_limits(s);
+    const auto result = qp_.solve(P, q, tau, config_.qp.max_iterations);
+    // An infeasible or unfinished QP leaves its last (dual feasible) iterate; the torque
+    // limits are then enforced by the caller's clipping. Counted, not a fault: contact limits
+    // can be briefly infeasible while a foot loads.
+    if (result.status != Qp::Status::kOptimal) ++qp_failures_;
+    for (int j = 0; j < kNR; ++j) {
+      if (std::abs(tau(j)) >= torque_limit_(j) - 1e-9) limited_ |= 1u << j;  // at a bound
+    }
+  }
+
+  // Each sole's wrench w = [f; m] (world axes, m about the sole frame's origin) is affine in
+  // the torques, w = G tau + w0; each row a (sole axes) keeps a . w <= 0, the first keeps the
+  // normal force above its minimum.
+  void add_sole_limits() noexcept {
+    const CopBox& box = config_.cop_box_m;
+    const double mu = config_.qp.friction_coefficient;
+    const double rows[9][6] = {{0, 0, -1, 0, 0, 0},           // f_z >= f_min
+                               {1, 0, -mu, 0, 0, 0},          // f_x <= mu f_z
+                               {-1, 0, -mu, 0, 0, 0},         // -f_x <= mu f_z
+                               {0, 1, -mu, 0, 0, 0},          // f_y <= mu f_z
+                               {0, -1, -mu, 0, 0, 0},         // -f_y <= mu f_z
+                               {0, 0, -box.x_max, 0, -1, 0},  // x_cop = -m_y / f_z <= x_max
+                               {0, 0, box.x_min, 0, 1, 0},    // x_cop >= x_min
+                               {0, 0, -box.y_max, 1, 0, 0},   // y_cop = m_x / f_z <= y_max
+                               {0, 0, box.y_min, -1, 0, 0}};  // y_cop >= y_min
+    for (int i = 0; i < contacts_.count(); ++i) {
+      if (contacts_[i].kind != ContactKind::kRobotEnvironment) continue;
+      Eigen::Matrix<double, 6, kNR> G;
+      Vector6 w0;
+      coupled_.contact_gain(i, G, w0);
+      const Eigen::Matrix3d& R = dR_.frame_rotation[contacts_[i].robot_frame];
+      for (int k = 0; k < 9; ++k) {
+        Vector6 a;
+        a.template head<3>() = R * Eigen::Vector3d(rows[k][0], rows[k][1], rows[k][2]);
+        a.template tail<3>() = R * Eigen::Vector3d(rows[k][3], rows[k][4], rows[k][5]);
+        // a . (G tau + w0) <= bound, as the solver's n . tau >= b.
+        const double bound = k == 0 ? -config_.qp.min_normal_force_N : 0.0;
+        qp_.add(-(G.transpose() * a), a.dot(w0) - bound);
+      }
+    }
+  }
+
+  // q + dq h + dds h^2 / 2 inside [lower + margin, upper - margin], with dds = H tau + a0: the
+  // joint decelerates before its stop. Bounds beyond accel_cap are left out (not near).
+  void add_joint_range_limits(const Sensors& s) noexcept {
+    const QpSettings& g = config_.qp;
+    Eigen::Matrix<double, kNR, kNR> H;
+    JointsR a0;
+    coupled_.joint_acceleration_map(H, a0);
+    const double h = g.range_horizon_s;
+    for (int j = 0; j < kNR; ++j) {
+      const double q = s.robot.joints[j].position_rad, dq = s.robot.joints[j].velocity_rad_s;
+      const double hi = ModelR::kJointLimits[j].upper_rad - g.range_margin_rad;
+      const double lo = ModelR::kJointLimits[j].lower_rad + g.range_margin_rad;
+      const double amax = 2.0 * (hi - q - dq * h) / (h * h);
+      const double amin = 2.0 * (lo - q - dq * h) / (h * h);
+      if (amax < g.range_accel_cap_rad_s2)
+        qp_.add(-H.row(j).transpose(), a0(j) - std::max(amax, -g.range_accel_cap_rad_s2));
+      if (amin > -g.range_accel_cap_rad_s2)
+        qp_.add(H.row(j).transpose(), std::min(amin, g.range_accel_cap_rad_s2) - a0(j));
+    }
   }
 
   // On the feet, an ankle torque beyond what the sole can react (its normal force times the
@@ -390,6 +495,12 @@ class SitToStandController {
       set(kn, p.knee);
       set(ap, p.ankle_pitch);
     }
+    // Some of the design note's postures lie beyond this model's stops (the state-4 elbow):
+    // a reference there only pushes the joint into its stop.
+    for (int j = 0; j < kNR; ++j) {
+      target(j) = std::clamp(target(j), ModelR::kJointLimits[j].lower_rad,
+                             ModelR::kJointLimits[j].upper_rad);
+    }
     const JointsR from = posture_reference_.sample(t_s).position;
     posture_reference_.start(from, target, t_s, config_.posture_transition_s);
   }
@@ -479,6 +590,11 @@ class SitToStandController {
   std::uint32_t faults_ = 0;
   std::uint32_t limited_ = 0;
   std::uint64_t tick_count_ = 0;
+  // Both soles' 9 limits, two bounds per torque, two per joint range.
+  static constexpr int kQpRows = 2 * 9 + 4 * kNR;
+  using Qp = DualActiveSetQp<kNR, kQpRows>;
+  Qp qp_;
+  std::uint64_t qp_failures_ = 0;
   double last_time_s_ = 0.0;
 };
 

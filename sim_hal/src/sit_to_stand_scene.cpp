@@ -162,19 +162,28 @@ Scene make_sit_to_stand_scene(const AgentModel& partner, const AgentModel& robot
   scene.friction = options.friction;
   scene.has_bar = options.bar;
 
-  // The robot, seated: the design note's seated posture (state 2), base upright at the origin.
+  // The robot, seated: the design note's seated posture (state 2), base upright at the origin,
+  // with two changes this model needs.
+  // - The feet drawn back under the knees (knee -1.95 rad, not -1.7365), as a person does
+  //   before standing up. With the note's knee the soles are 9 cm ahead of the seated CoM, and
+  //   leaning cannot bring it there: the hips stop at 2.34 rad and the hands stay on the bar,
+  //   so the CoM stalled at 4.5 cm behind the soles. Now they are 5 cm ahead of it.
+  // - The arms a little off their stops (shoulder pitch -1.61, elbow 0.31 rad): the note's
+  //   -1.6455 and 0.2473 put both at or beyond this model's stops, where the stop's torque is
+  //   one the controller's model does not have. (Further off, the partner's arms no longer
+  //   reach the robot's hands within 1 mm.)
   AgentSetup& r = scene.robot;
   r.model = robot;
   r.sites = standard_sites(robot);
   r.pose.joints_rad.assign(robot.joints.size(), 0.0);
   set_both(robot, r.pose, "hip_pitch", 1.5402);
   set_both(robot, r.pose, "hip_roll", 0.1594);
-  set_both(robot, r.pose, "knee", -1.7365);
+  set_both(robot, r.pose, "knee", -1.95);
   set_both(robot, r.pose, "ankle_pitch", -0.2814);
-  set_both(robot, r.pose, "shoulder_pitch", -1.6455);
+  set_both(robot, r.pose, "shoulder_pitch", -1.61);
   set_both(robot, r.pose, "shoulder_roll", 0.4363);
   set_both(robot, r.pose, "shoulder_yaw", 0.5862);
-  set_both(robot, r.pose, "elbow", 0.2473);
+  set_both(robot, r.pose, "elbow", 0.31);
   set(robot, r.pose, "torso_pitch", 0.4363);
   flatten_soles(robot, r.pose);
   stand_on_ground(robot, r.pose);

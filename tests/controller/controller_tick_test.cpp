@@ -167,9 +167,99 @@ TEST_F(ControllerTick, AHandPullStartsTheCoMMove) {
 
 // On the feet the ankles may not ask more of a sole than its normal force can react inside the
 // CoP box (|tau| <= Fz * distance to the nearest edge); seated, they are not so limited.
-TEST_F(ControllerTick, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
+// Drives the tick from seated into state 3 with synthetic hand pulls and foot loads (light once
+// on the feet, so that the soles' limits bind), calling check() on every tick on the feet.
+template <typename Check>
+int run_onto_the_feet(Controller& controller, Commands& cmd, TickStatus& status, Check check) {
   using pact::hal::WrenchSite;
   using FR = Model::FrameId;
+  Sensors s = seated_frame(0.0);
+  auto set_force = [&](WrenchSite site, FR frame, const Eigen::Vector3d& world) {
+    const Eigen::Vector3d local =
+        controller.robot_data().frame_rotation[static_cast<int>(frame)].transpose() * world;
+    s.robot.wrenches[static_cast<int>(site)].wrench = {local.x(), local.y(), local.z(), 0, 0, 0};
+  };
+  int checked = 0;
+  for (int k = 1; k <= 5000; ++k) {
+    s.time_s = 0.001 * k;
+    const bool on_feet = status.state == pact::firmware::SitToStandState::kTransferToFeet;
+    const double foot_N = k < 3100 ? 0.0 : on_feet ? 10.0 : 80.0;
+    set_force(WrenchSite::kLeftHand, FR::l_hand_contact, {20.0, 0.0, 0.0});
+    set_force(WrenchSite::kRightHand, FR::r_hand_contact, {20.0, 0.0, 0.0});
+    set_force(WrenchSite::kLeftFoot, FR::l_sole, {0.0, 0.0, foot_N});
+    set_force(WrenchSite::kRightFoot, FR::r_sole, {0.0, 0.0, foot_N});
+    controller.tick(s, cmd, status);
+    if (status.faults != 0) return -1;
+    if (on_feet && status.state == pact::firmware::SitToStandState::kTransferToFeet) {
+      ++checked;
+      check();
+    }
+  }
+  return checked;
+}
+
+TEST_F(ControllerTick, OnTheFeetTheQpKeepsEachSoleInsideItsFrictionAndCopLimits) {
+  using pact::firmware::ContactKind;
+  const pact::firmware::ControllerConfig config;
+  ASSERT_TRUE(config.contact_qp);
+  const pact::firmware::CopBox& box = config.cop_box_m;
+  const double mu = config.qp.friction_coefficient, tol = 1e-6;
+  int soles = 0, at_an_edge = 0;
+  const int checked = run_onto_the_feet(*controller_, cmd_, status_, [&] {
+    for (int i = 0; i < status_.contact_count; ++i) {
+      if (status_.contact_kinds[i] != ContactKind::kRobotEnvironment) continue;
+      const int frame = controller_->contacts()[i].robot_frame;
+      const Eigen::Matrix3d& R = controller_->robot_data().frame_rotation[frame];
+      Eigen::Vector3d f, m;
+      for (int k = 0; k < 3; ++k) {
+        f(k) = status_.contact_wrenches[6 * i + k];
+        m(k) = status_.contact_wrenches[6 * i + 3 + k];
+      }
+      const Eigen::Vector3d fl = R.transpose() * f, ml = R.transpose() * m;
+      ++soles;
+      EXPECT_GE(fl.z(), config.qp.min_normal_force_N - tol);
+      EXPECT_LE(std::abs(fl.x()), mu * fl.z() + tol);
+      EXPECT_LE(std::abs(fl.y()), mu * fl.z() + tol);
+      const double x_cop = -ml.y() / fl.z(), y_cop = ml.x() / fl.z();
+      EXPECT_GE(x_cop, box.x_min - tol);
+      EXPECT_LE(x_cop, box.x_max + tol);
+      EXPECT_GE(y_cop, box.y_min - tol);
+      EXPECT_LE(y_cop, box.y_max + tol);
+      at_an_edge += std::abs(x_cop - box.x_min) < 1e-4 || std::abs(x_cop - box.x_max) < 1e-4;
+    }
+    for (int j = 0; j < Model::kNumJoints; ++j) {
+      EXPECT_LE(std::abs(cmd_.joints[j].setpoint), Model::kJointLimits[j].effort_Nm + 1e-9);
+    }
+  });
+  EXPECT_GT(checked, 100) << "the state machine reached the feet";
+  EXPECT_EQ(soles, 2 * checked);
+  EXPECT_GT(at_an_edge, 0) << "a CoP limit bound, not merely unneeded";
+  EXPECT_EQ(controller_->qp_failures(), 0u);
+}
+
+TEST_F(ControllerTick, OnTheFeetTheQpAllocatesNothing) {
+  if (!pact::test::allocation_counting_available()) GTEST_SKIP() << "no counting under ASan";
+  std::size_t allocations = 0;
+  int ticks = 0;
+  {
+    pact::test::AllocationCounter counter;
+    ticks = run_onto_the_feet(*controller_, cmd_, status_, [] {});
+    allocations = counter.count();
+  }
+  EXPECT_GT(ticks, 100);
+  EXPECT_EQ(allocations, 0u);
+}
+
+// The guard is what runs on the feet without the QP (contact_qp off).
+TEST(ControllerTickGuard, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
+  using pact::hal::WrenchSite;
+  using FR = Model::FrameId;
+  pact::firmware::ControllerConfig config;
+  config.contact_qp = false;
+  auto controller_ = std::make_unique<Controller>(config);
+  ASSERT_TRUE(controller_->init(seated_frame(0.0)));
+  Commands cmd_;
+  TickStatus status_;
   Sensors s = seated_frame(0.0);
   auto set_force = [&](WrenchSite site, FR frame, const Eigen::Vector3d& world) {
     const Eigen::Vector3d local =

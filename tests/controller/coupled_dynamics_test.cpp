@@ -168,6 +168,34 @@ TEST_F(CoupledDynamicsTest, WrenchesEqualTheKktMultiplierAndKeepTheConstraints) 
   }
 }
 
+// What the QP on the feet is built from: one contact's wrench, and R's joint accelerations, as
+// affine functions of R's torques, against the dense KKT solve.
+TEST_F(CoupledDynamicsTest, ContactGainAndJointAccelerationMapMatchTheKktSolve) {
+  for (int n = 0; n < 20; ++n) {
+    randomize(H_);
+    randomize(R_);
+    const ContactSet contacts = contact_set(n % 2 == 0 ? 1 : 3);  // on the feet
+    make_consistent(contacts);
+    coupled_.update(contacts, H_.d, R_.d);
+    const Joints tau_H = random_torque(20.0), tau_R = random_torque(20.0);
+    coupled_.set_partner_torques(tau_H);
+    const KktSolution ref = kkt(H_, R_, coupled_, tau_H, tau_R);
+    for (int i = 0; i < contacts.count(); ++i) {
+      Eigen::Matrix<double, 6, kN> G;
+      Eigen::Matrix<double, 6, 1> w0;
+      coupled_.contact_gain(i, G, w0);
+      const Eigen::Matrix<double, 6, 1> w = G * tau_R + w0;
+      EXPECT_LT((w - ref.f.segment<6>(6 * i)).norm(), 1e-9 * (1.0 + ref.f.norm())) << i;
+    }
+    Eigen::Matrix<double, kN, kN> Hmap;
+    Joints a0;
+    coupled_.joint_acceleration_map(Hmap, a0);
+    const Joints dds = Hmap * tau_R + a0;
+    const Joints dds_ref = ref.dV.segment<kN>(kNv + 6);
+    EXPECT_LT((dds - dds_ref).norm(), 1e-9 * (1.0 + dds_ref.norm()));
+  }
+}
+
 TEST_F(CoupledDynamicsTest, RedundantContactsAreDetectedAndSolvedFinitely) {
   randomize(H_);
   randomize(R_);

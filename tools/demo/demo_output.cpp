@@ -24,11 +24,16 @@ bool write_csv(const RunSummary& run, const std::string& path) {
                "ang_mom_z_kgm2_s,lin_mom_des_x_kgm_s,lin_mom_des_y_kgm_s,lin_mom_des_z_kgm_s,"
                "com_est_x_m,com_est_y_m,com_est_z_m,alpha,V,l_hand_fx_N,r_hand_fx_N,l_foot_fz_N,"
                "r_foot_fz_N,chair_fz_N,base_tilt_rad,sole_x_m,dlin_model_x_N,dlin_model_y_N,"
-               "dlin_model_z_N,dang_model_x_Nm,dang_model_y_Nm,dang_model_z_Nm");
+               "dlin_model_z_N,dang_model_x_Nm,dang_model_y_Nm,dang_model_z_Nm,l_hand_fx_model_N,"
+               "r_hand_fx_model_N,hand_x_m,hand_y_m,hand_z_m");
   for (int j = 0; j < kN; ++j)
     std::fprintf(f, ",tau_robot_%s_Nm", model::pact_icub::kJointNames[j]);
   for (int j = 0; j < kN; ++j)
     std::fprintf(f, ",tau_partner_%s_Nm", model::pact_icub::kJointNames[j]);
+  for (const char* agent : {"robot", "partner"}) {
+    for (int j = 0; j < kN; ++j)
+      std::fprintf(f, ",q_%s_%s_rad", agent, model::pact_icub::kJointNames[j]);
+  }
   std::fprintf(f, "\n");
   for (const TickRecord& t : run.records) {
     std::fprintf(f, "%.3f,%d,%u", t.time_s, t.state, t.faults);
@@ -41,8 +46,12 @@ bool write_csv(const RunSummary& run, const std::string& path) {
                  t.hand_force_x_N[0], t.hand_force_x_N[1], t.foot_force_z_N[0], t.foot_force_z_N[1],
                  t.chair_force_N, t.base_tilt_rad, t.sole_x_m);
     for (double v : t.momentum_rate_model) std::fprintf(f, ",%.4f", v);
+    for (double v : t.hand_force_x_model_N) std::fprintf(f, ",%.4f", v);
+    for (double v : t.hand_m) std::fprintf(f, ",%.5f", v);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.robot_torque_Nm[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_torque_Nm[j]);
+    for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.robot_position_rad[j]);
+    for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_position_rad[j]);
     std::fprintf(f, "\n");
   }
   return std::fclose(f) == 0;
@@ -55,7 +64,11 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
               o.experiment.robot_mass_error > 0.0 ? ", model mass error" : "");
   std::printf("  states reached:");
   for (const StateEntry& e : r.states) std::printf("  %d at %.3f s", e.state, e.time_s);
-  std::printf("\n  %s", r.stood_up ? "stood up" : "did NOT stand up");
+  std::printf("\n  %s", r.stood_up ? "stood up"
+                        : r.at_lift_height
+                            ? "did NOT stand up: up at the lift height, but not upright "
+                              "on its feet alone"
+                            : "did NOT stand up");
   if (r.time_to_stand_s >= 0.0)
     std::printf(" (CoM height within 2 cm at %.2f s)", r.time_to_stand_s);
   std::printf("\n  final CoM height %.4f m, reference %.4f m (error %+.1f mm)\n",
@@ -126,14 +139,18 @@ int run_comparison(const RunOptions& base) {
       o.progress = false;
       const RunSummary r = run_sit_to_stand(o);
       char t_stand[16] = "-";
-      if (r.stood_up && r.time_to_stand_s >= 0.0)
+      if (r.at_lift_height && r.time_to_stand_s >= 0.0)
         std::snprintf(t_stand, sizeof t_stand, "%.2f", r.time_to_stand_s);
+      const char* stood = r.stood_up ? "yes" : r.at_lift_height ? "lift" : "no";
       std::printf("%-14s %-9s %-6s %8s %12.0f %9.2f %8.0f%% %9.1f\n", to_string(m),
-                  partner::to_string(p), r.stood_up ? "yes" : "no", t_stand, r.torque_effort_Nm2s,
+                  partner::to_string(p), stood, t_stand, r.torque_effort_Nm2s,
                   r.V_decay_rate_23_1_s, 100.0 * r.alpha_negative_fraction_23, r.peak_hand_force_N);
       std::fflush(stdout);
     }
   }
+  std::printf(
+      "stood: yes = upright on its feet alone at the lift height; lift = at the lift "
+      "height but not (tilted, or touching the chair); t_stand: CoM height within 2 cm\n");
   return 0;
 }
 

@@ -28,7 +28,45 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
   e.controller.partner_anchor_R = pa.linear();
   e.controller.partner_anchor_p_m = pa.translation();
   e.partner.mode = o.partner;
+  adapt_to_scene(e);
   return e;
+}
+
+void adapt_to_scene(SimExperiment& e) {
+  // The seated states hold the posture the scene seats the robot in (its feet drawn back, its
+  // arms off their stops): the design note's, pulled back toward it by the postural PD, would
+  // push the feet forward and the arms into their stops.
+  firmware::SitToStandConfig& st = e.controller.sit_to_stand;
+  const sim::AgentSetup& robot = e.scene.robot;
+  auto seated = [&](const char* joint) {
+    for (std::size_t j = 0; j < robot.model.joints.size(); ++j) {
+      if (robot.model.joints[j].name == joint) return robot.pose.joints_rad[j];
+    }
+    return 0.0;
+  };
+  for (int s = 0; s < 2; ++s) {
+    firmware::PostureReference& p = st.states[s].posture_rad;
+    p.knee = seated("l_knee");
+    p.ankle_pitch = seated("l_ankle_pitch");
+    p.shoulder_pitch = seated("l_shoulder_pitch");
+    p.elbow = seated("l_elbow");
+  }
+  // The design note's CoM moves are the authors' robot's; this one's geometry needs others
+  // (docs/simulation.md has the measurements):
+  // - state 2: +5 cm puts the CoM over the soles, 5 cm ahead of it seated (the note's 11.7 cm
+  //   lies beyond what leaning reaches with the hands on the bar);
+  // - state 2 -> 3 at 80 N on the feet: the seated law does not press them (they are not its
+  //   contacts), so they carry only what the lean puts there, 80-110 N, never the note's 150;
+  // - state 4: +16 cm up; +22 cm would put the CoM 4 cm above where this model's straight legs
+  //   can hold it (0.546 m over the soles), and the knees ran into their stops reaching for it.
+  st.states[1].com_delta_m.x() = 0.05;
+  st.feet_loaded_threshold_N = 80.0;
+  st.states[3].com_delta_m.z() = 0.16;
+  // The QP's friction pyramid at half the plant's 1/3: the model's tangential forces on the soles
+  // are off by tens of newtons (the bar's interaction is mispredicted, docs/simulation.md), and
+  // at 0.3 the anchor sole slid 2.3 cm during the lift. The kinematic base estimate cannot see
+  // that: the robot ended 2.4 cm behind where it estimated itself, leaning on the chair.
+  e.controller.qp.friction_coefficient = 0.15;
 }
 
 }  // namespace pact::demo

@@ -28,5 +28,8 @@ struct SimExperiment {
 };
 
 SimExperiment make_sim_experiment(const ExperimentOptions& options);
+// The state machine's design-note values adapted to this model and the scene (called by
+// make_sim_experiment).
+void adapt_to_scene(SimExperiment& e);
 
 }  // namespace pact::demo

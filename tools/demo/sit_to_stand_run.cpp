@@ -80,8 +80,10 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
     r.final_ground_contacts = c.ground_contacts;
     r.final_feet_only = c.ground_contacts > 0 && c.ground_contacts == c.ground_contacts_feet &&
                         c.chair_contacts == 0;
-    r.stood_up =
+    r.at_lift_height =
         end.state == 4 && end.faults == 0 && std::abs(end.com_m[2] - end.com_desired_m[2]) < 0.02;
+    // Standing is the whole criterion: also upright, and on the feet alone.
+    r.stood_up = r.at_lift_height && end.base_tilt_rad < 10.0 * M_PI / 180.0 && r.final_feet_only;
     double t4 = -1.0;
     for (const StateEntry& e : r.states) {
       if (e.state == 4) t4 = e.time_s;
@@ -133,7 +135,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
                             static_cast<int>(hal::WrenchSite::kRightFoot)};
   for (std::int64_t k = 0; k < ticks; ++k) {
     backend.read(*sensors);
-    driver.command(sensors->time_s, partner_cmd);
+    driver.command(sensors->partner, sensors->time_s, partner_cmd);
     backend.write_partner(partner_cmd);
     if (!ready) controller->raise_fault(firmware::kFaultNotInitialized);
     controller->tick(*sensors, robot_cmd, status);
@@ -158,6 +160,8 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     for (int j = 0; j < kN; ++j) {
       t.robot_torque_Nm[j] = status.torque_command_Nm[j];
       t.partner_torque_Nm[j] = plant.applied_torque_Nm(sim::Agent::kPartner, j);
+      t.robot_position_rad[j] = sensors->robot.joints[j].position_rad;
+      t.partner_position_rad[j] = sensors->partner.joints[j].position_rad;
     }
     const auto& frames = scene.robot.sites.wrench_frame;
     for (int s = 0; s < 2; ++s) {
@@ -170,12 +174,25 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
                              Eigen::Vector3d(f[0], f[1], f[2]))
                                 .z();
     }
+    // The model's mutual wrenches are those R applies on H: the force on R's hand is minus.
+    const firmware::ContactSet& contacts = controller->contacts();
+    for (int i = 0; i < contacts.count() && i < status.contact_count; ++i) {
+      if (contacts[i].kind != firmware::ContactKind::kMutual) continue;
+      for (int s = 0; s < 2; ++s) {
+        if (contacts[i].robot_frame == frames[site_hands[s]])
+          t.hand_force_x_model_N[s] -= status.contact_wrenches[6 * i];
+      }
+    }
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
     t.chair_force_N = c.chair_normal_force_N;
     t.base_tilt_rad = tilt_of(plant.base_pose(sim::Agent::kRobot));
     t.sole_x_m =
         0.5 * (plant.frame_pose(sim::Agent::kRobot, frames[site_feet[0]]).translation().x() +
                plant.frame_pose(sim::Agent::kRobot, frames[site_feet[1]]).translation().x());
+    const Eigen::Vector3d hands_m =
+        0.5 * (plant.frame_pose(sim::Agent::kRobot, frames[site_hands[0]]).translation() +
+               plant.frame_pose(sim::Agent::kRobot, frames[site_hands[1]]).translation());
+    t.hand_m = {hands_m.x(), hands_m.y(), hands_m.z()};
     if (t.state >= 3) {
       summary.max_foot_slip_m_s = std::max(summary.max_foot_slip_m_s, c.max_slip_m_s);
     } else if (t.time_s > 0.5) {  // after the first settling on the seat

@@ -33,11 +33,14 @@ struct TickRecord {
   double alpha, V;
   std::array<double, 32> robot_torque_Nm;
   std::array<double, 32> partner_torque_Nm;
-  std::array<double, 2> hand_force_x_N;  // world x-force on each robot hand, as measured
+  std::array<double, 32> robot_position_rad, partner_position_rad;  // encoders
+  std::array<double, 2> hand_force_x_N;        // world x-force on each robot hand, as measured
+  std::array<double, 2> hand_force_x_model_N;  // as the controller's coupled model predicts it
   std::array<double, 2> foot_force_z_N;
   double chair_force_N;
   double base_tilt_rad;
-  double sole_x_m;  // true mean x of the two sole frames: where the support is
+  double sole_x_m;               // true mean x of the two sole frames: where the support is
+  std::array<double, 3> hand_m;  // true mean position of the robot's two hand frames (the bar)
 };
 
 struct StateEntry {
@@ -47,7 +50,8 @@ struct StateEntry {
 
 struct RunSummary {
   std::vector<StateEntry> states;  // entry times, state 1 at 0
-  bool stood_up = false;           // reached state 4 and held it to the end without a fault
+  bool at_lift_height = false;     // in state 4 at the end, no fault, CoM height within 2 cm
+  bool stood_up = false;           // and upright (tilt < 10 degrees), on the feet alone
   double time_to_stand_s = -1.0;   // entry of state 4 plus its CoM move
   double final_com_height_m = 0.0;
   double final_com_height_ref_m = 0.0;

@@ -13,7 +13,7 @@ class PartnerCompanion final : public Companion {
   explicit PartnerCompanion(const partner::PartnerDriverConfig& c) : driver_(c) {}
   void start(const Backend::Sensors& s) { driver_.start(s.partner); }
   void before_control(const Backend::Sensors& s, Backend& backend) noexcept override {
-    driver_.command(s.time_s, commands_);
+    driver_.command(s.partner, s.time_s, commands_);
     backend.write_partner(commands_);
   }
 

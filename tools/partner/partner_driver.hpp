@@ -2,11 +2,13 @@
 // partner's joints through the HAL in position mode, as the paper's position-controlled iCub
 // was. It holds the posture it finds at start, then after a delay moves torso pitch, shoulder
 // pitch and elbows along minimum-jerk references: pulling the robot up (helping), staying
-// put (passive), or pushing it back into the chair (opposing).
+// put (passive), or pushing it back into the chair (opposing). A helper lets go of its pose
+// after the pull, so that the bar follows the rising robot.
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 #include "pact/hal/command_frame.hpp"
@@ -52,6 +54,12 @@ struct PartnerDriverConfig {
   double torso_pitch_rad = 0.35;
   double shoulder_pitch_rad = 0.0;
   double elbow_rad = -0.70;
+  // A helper pulls, then yields: from release_s on (helping only; < 0: never) its torso and arm
+  // references follow the measured joints with this time constant, so that the bar goes where
+  // the rising robot takes it. Held stiffly where the pull ended, the bar is ahead of where
+  // the standing robot's hands must be, and the robot's straight arms are pulled forward.
+  double release_s = 4.5;
+  double release_time_constant_s = 0.5;
 };
 
 template <typename Model>
@@ -84,12 +92,32 @@ class PartnerDriver {
       target(j) = std::clamp(target(j), lo, hi);
     }
     reference_.start(q0, target, config_.start_s, config_.duration_s);
+    held_ = q0;
+    last_time_s_ = 0.0;
+    yields_.fill(false);
+    for (J j : {J::torso_pitch, J::torso_roll, J::torso_yaw, J::l_shoulder_pitch,
+                J::l_shoulder_roll, J::l_shoulder_yaw, J::l_elbow, J::r_shoulder_pitch,
+                J::r_shoulder_roll, J::r_shoulder_yaw, J::r_elbow}) {
+      yields_[static_cast<int>(j)] = true;
+    }
   }
 
-  void command(double t_s, hal::CommandFrame<kJoints>& out) const {
-    const auto ref = reference_.sample(t_s);
-    for (int j = 0; j < kJoints; ++j)
-      out.joints[j] = {hal::JointMode::kPosition, ref.position(j), 0.0};
+  // The position references of time t_s; once yielding they follow `partner`'s encoders.
+  void command(const hal::AgentSensors<kJoints>& partner, double t_s,
+               hal::CommandFrame<kJoints>& out) {
+    const bool yielding = config_.mode == PartnerMode::kHelping && config_.release_s >= 0.0 &&
+                          t_s >= config_.release_s;
+    if (!yielding) {
+      held_ = reference_.sample(t_s).position;
+    } else {
+      const double dt_s = std::clamp(t_s - last_time_s_, 0.0, 0.01);
+      const double a = std::min(1.0, dt_s / std::max(config_.release_time_constant_s, 1e-3));
+      for (int j = 0; j < kJoints; ++j) {
+        if (yields_[j]) held_(j) += a * (partner.joints[j].position_rad - held_(j));
+      }
+    }
+    last_time_s_ = t_s;
+    for (int j = 0; j < kJoints; ++j) out.joints[j] = {hal::JointMode::kPosition, held_(j), 0.0};
   }
 
   const PartnerDriverConfig& config() const { return config_; }
@@ -98,6 +126,9 @@ class PartnerDriver {
   static constexpr double kLimitMargin_rad = 0.05;
   PartnerDriverConfig config_;
   firmware::MinJerk<kJoints> reference_;
+  Vector held_ = Vector::Zero();        // the references sent last (rad)
+  std::array<bool, kJoints> yields_{};  // the torso and arm joints
+  double last_time_s_ = 0.0;
 };
 
 }  // namespace pact::partner

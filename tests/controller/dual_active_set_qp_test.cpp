@@ -1,0 +1,113 @@
+// The dual active-set QP against the optimality (KKT) conditions, which a wrong solver cannot
+// meet by accident: feasibility, stationarity G x + g = sum u_i n_i with u >= 0, and
+// complementarity u_i (n_i . x - b_i) = 0. Also against the closed form when nothing binds, and
+// the infeasible case.
+#include <gtest/gtest.h>
+
+#include <Eigen/QR>
+#include <random>
+#include <vector>
+
+#include "control/dual_active_set_qp.hpp"
+
+namespace {
+
+constexpr int kN = 23;
+constexpr int kM = 64;
+using Qp = pact::firmware::DualActiveSetQp<kN, kM>;
+using VectorN = Qp::VectorN;
+using MatrixN = Qp::MatrixN;
+
+struct Problem {
+  MatrixN G;
+  VectorN g;
+  Eigen::Matrix<double, kN, Eigen::Dynamic> N;
+  Eigen::VectorXd b;
+};
+
+// A task of rank 6 plus a small regularization, as the controller's QP has: badly conditioned.
+Problem random_problem(std::mt19937& rng, int rows) {
+  std::normal_distribution<double> n;
+  Problem p;
+  Eigen::Matrix<double, 6, kN> D;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < kN; ++j) D(i, j) = 10.0 * n(rng);
+  p.G = D.transpose() * D;
+  p.G.diagonal().array() += 0.0049;
+  for (int j = 0; j < kN; ++j) p.g(j) = 100.0 * n(rng);
+  p.N.resize(kN, rows);
+  p.b.resize(rows);
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < kN; ++j) p.N(j, i) = n(rng);
+    p.b(i) = -5.0 - std::abs(n(rng));  // x = 0 is feasible: the problem has a solution
+  }
+  return p;
+}
+
+// Multipliers from stationarity on the constraints that are active at x (least squares).
+void expect_kkt(const Problem& p, const VectorN& x, double tol) {
+  const Eigen::VectorXd slack = p.N.transpose() * x - p.b;
+  EXPECT_GE(slack.minCoeff(), -tol) << "feasible";
+  std::vector<int> active;
+  for (int i = 0; i < slack.size(); ++i) {
+    if (slack(i) < 1e-6 * (1.0 + std::abs(p.b(i)))) active.push_back(i);
+  }
+  const VectorN grad = p.G * x + p.g;
+  Eigen::MatrixXd NA(kN, static_cast<int>(active.size()));
+  for (std::size_t k = 0; k < active.size(); ++k) NA.col(static_cast<int>(k)) = p.N.col(active[k]);
+  const Eigen::VectorXd u = NA.colPivHouseholderQr().solve(grad);
+  EXPECT_LT((NA * u - grad).norm(), tol * (1.0 + grad.norm())) << "stationary";
+  if (u.size() > 0) {
+    EXPECT_GE(u.minCoeff(), -tol * (1.0 + u.cwiseAbs().maxCoeff())) << "u >= 0";
+  }
+}
+
+TEST(DualActiveSetQp, WithNothingBindingItIsTheUnconstrainedMinimizer) {
+  std::mt19937 rng(3);
+  Problem p = random_problem(rng, 0);
+  Qp qp;
+  qp.clear();
+  qp.add(VectorN::Unit(0), -1e9);  // far from binding
+  VectorN x;
+  const auto r = qp.solve(p.G, p.g, x);
+  EXPECT_EQ(r.status, Qp::Status::kOptimal);
+  EXPECT_EQ(r.active, 0);
+  EXPECT_LT((x + p.G.ldlt().solve(p.g)).norm(), 1e-9 * (1.0 + x.norm()));
+}
+
+TEST(DualActiveSetQp, RandomBadlyConditionedProblemsMeetTheKktConditions) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int rows = 10 + trial * 2;
+    const Problem p = random_problem(rng, rows);
+    Qp qp;
+    qp.clear();
+    for (int i = 0; i < rows; ++i) ASSERT_TRUE(qp.add(p.N.col(i), p.b(i)));
+    VectorN x;
+    const auto r = qp.solve(p.G, p.g, x, 500);
+    ASSERT_EQ(r.status, Qp::Status::kOptimal) << "trial " << trial;
+    EXPECT_GT(r.active, 0) << "the constraints bind (the unconstrained optimum is far out)";
+    expect_kkt(p, x, 1e-7);
+  }
+}
+
+TEST(DualActiveSetQp, ContradictoryBoundsAreReportedInfeasible) {
+  std::mt19937 rng(11);
+  const Problem p = random_problem(rng, 0);
+  Qp qp;
+  qp.clear();
+  qp.add(VectorN::Unit(4), 1.0);   // x_4 >= 1
+  qp.add(-VectorN::Unit(4), 1.0);  // x_4 <= -1
+  VectorN x;
+  EXPECT_EQ(qp.solve(p.G, p.g, x).status, Qp::Status::kInfeasible);
+}
+
+TEST(DualActiveSetQp, RefusesRowsBeyondItsCapacity) {
+  pact::firmware::DualActiveSetQp<2, 3> qp;
+  qp.clear();
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(qp.add(Eigen::Vector2d(1.0, 0.0), 0.0));
+  EXPECT_FALSE(qp.add(Eigen::Vector2d(1.0, 0.0), 0.0));
+  EXPECT_EQ(qp.count(), 3);
+}
+
+}  // namespace

@@ -115,49 +115,29 @@ class CoupledDynamics {
     momentum_task_with_push(partner_push_, A, b_H, c);
   }
 
-  // Contact i's wrench as an affine function of R's torques, f_i = G tau_R + f0, at the partner
-  // torques of set_partner_torques: G is contact i's six rows of G2, formed as
-  // G^T = -B_R^T M_R^-1 Q_R^T Gamma^-1 E_i (six Gamma solves and one six-column mass solve).
-  void contact_gain(int i, Eigen::Matrix<double, 6, kNR>& G,
-                    Eigen::Matrix<double, 6, 1>& f0) const noexcept {
-    RowsBy<6> E = RowsBy<6>::Zero(rows(), 6);
-    E.template middleRows<6>(6 * i).setIdentity();
-    solve_gamma(E);
-    Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor> Y;
-    Y.setZero();
-    for (int k = 0; k < contacts_.count(); ++k) {
-      if (!contacts_[k].involves_robot()) continue;
-      Y.noalias() +=
-          QR_.template middleRows<6>(6 * k).transpose() * E.template middleRows<6>(6 * k);
-    }
-    ModelR::solve_mass_matrix6(*dR_, Y.data());
-    G = -Y.template bottomRows<kNR>().transpose();
-    RowsVector f;
-    wrenches_from_push(partner_push_, JointsR::Zero(), f);
-    f0 = f.template segment<6>(6 * i);
-  }
-
-  // R's joint accelerations as an affine function of its torques, dds = H tau_R + a0, at the
-  // partner torques of set_partner_torques: from M_R dnu = B tau + Q_R^T f - h, f = G2 tau + f0.
-  void joint_acceleration_map(Eigen::Matrix<double, kNR, kNR>& H, JointsR& a0) const noexcept {
+  // Everything R's torques do, as affine maps at the partner torques of set_partner_torques:
+  // the contact wrenches f* = G2 tau_R + f_free and R's joint accelerations
+  // dds = H tau_R + a0 (from M_R dnu = B_R tau_R + Q_R^T f* - h_R). One mass matrix solve per
+  // joint twice and a Gamma solve on kNR columns: for the QP on the feet.
+  void robot_torque_maps(RowsBy<kNR>& G2, RowsVector& f_free, Eigen::Matrix<double, kNR, kNR>& H,
+                         JointsR& a0) const noexcept {
     Eigen::Matrix<double, kNvR, kNR> X;  // M_R^-1 B_R
     for (int j = 0; j < kNR; ++j) {
       DofsR x = DofsR::Unit(6 + j);
       ModelR::solve_mass_matrix(*dR_, x.data());
       X.col(j) = x;
     }
-    RowsBy<kNR> F(rows(), kNR);
-    F.noalias() = -(QR_ * X);
-    solve_gamma(F);  // G2
+    G2.resize(rows(), kNR);
+    G2.noalias() = -(QR_ * X);
+    solve_gamma(G2);
     for (int j = 0; j < kNR; ++j) {
-      DofsR y = QR_.transpose() * F.col(j);
+      DofsR y = QR_.transpose() * G2.col(j);
       ModelR::solve_mass_matrix(*dR_, y.data());
       X.col(j) += y;
     }
     H = X.template bottomRows<kNR>();
-    RowsVector f;
-    wrenches_from_push(partner_push_, JointsR::Zero(), f);
-    DofsR y = QR_.transpose() * f;
+    wrenches_from_push(partner_push_, JointsR::Zero(), f_free);
+    DofsR y = QR_.transpose() * f_free;
     ModelR::solve_mass_matrix(*dR_, y.data());
     a0 = (y - uR_).template tail<kNR>();
   }

@@ -69,7 +69,7 @@ class DualActiveSetQp {
         res.active = q_;
         return res;
       }
-      double u_p = 0.0;  // the new constraint's multiplier
+      double u_p = 0.0;  // the added constraint's multiplier
       // Step toward satisfying p, dropping blocking constraints, until p becomes active.
       for (;; ++it) {
         if (it >= max_iterations) {

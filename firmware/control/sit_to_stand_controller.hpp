@@ -244,6 +244,7 @@ class SitToStandController {
     q.noalias() = D.transpose() * terms_.bracket;
     q -= w_posture.cwiseProduct(tau_0);
 
+    coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_);
     qp_.clear();
     add_sole_limits();
     for (int j = 0; j < kNR; ++j) {
@@ -262,8 +263,8 @@ class SitToStandController {
   }
 
   // Each sole's wrench w = [f; m] (world axes, m about the sole frame's origin) is affine in
-  // the torques, w = G tau + w0; each row a (sole axes) keeps a . w <= 0, the first keeps the
-  // normal force above its minimum.
+  // the torques, w = G tau + w0 (its rows of the torque maps); each row a (sole axes) keeps
+  // a . w <= 0, the first keeps the normal force above its minimum.
   void add_sole_limits() noexcept {
     const CopBox& box = config_.cop_box_m;
     const double mu = config_.qp.friction_coefficient;
@@ -278,9 +279,8 @@ class SitToStandController {
                                {0, 0, box.y_min, -1, 0, 0}};  // y_cop >= y_min
     for (int i = 0; i < contacts_.count(); ++i) {
       if (contacts_[i].kind != ContactKind::kRobotEnvironment) continue;
-      Eigen::Matrix<double, 6, kNR> G;
-      Vector6 w0;
-      coupled_.contact_gain(i, G, w0);
+      const auto G = qp_G2_.template middleRows<6>(6 * i);
+      const Vector6 w0 = qp_f_free_.template segment<6>(6 * i);
       const Eigen::Matrix3d& R = dR_.frame_rotation[contacts_[i].robot_frame];
       for (int k = 0; k < 9; ++k) {
         Vector6 a;
@@ -297,9 +297,8 @@ class SitToStandController {
   // joint decelerates before its stop. Bounds beyond accel_cap are left out (not near).
   void add_joint_range_limits(const Sensors& s) noexcept {
     const QpSettings& g = config_.qp;
-    Eigen::Matrix<double, kNR, kNR> H;
-    JointsR a0;
-    coupled_.joint_acceleration_map(H, a0);
+    const auto& H = qp_H_;
+    const JointsR& a0 = qp_a0_;
     const double h = g.range_horizon_s;
     for (int j = 0; j < kNR; ++j) {
       const double q = s.robot.joints[j].position_rad, dq = s.robot.joints[j].velocity_rad_s;
@@ -594,6 +593,10 @@ class SitToStandController {
   static constexpr int kQpRows = 2 * 9 + 4 * kNR;
   using Qp = DualActiveSetQp<kNR, kQpRows>;
   Qp qp_;
+  typename CoupledDynamics<ModelH, ModelR>::template RowsBy<kNR> qp_G2_;  // f* = G2 tau + f_free
+  typename CoupledDynamics<ModelH, ModelR>::RowsVector qp_f_free_;
+  Eigen::Matrix<double, kNR, kNR> qp_H_;  // dds = H tau + a0
+  JointsR qp_a0_;
   std::uint64_t qp_failures_ = 0;
   double last_time_s_ = 0.0;
 };

@@ -168,9 +168,9 @@ TEST_F(CoupledDynamicsTest, WrenchesEqualTheKktMultiplierAndKeepTheConstraints) 
   }
 }
 
-// What the QP on the feet is built from: one contact's wrench, and R's joint accelerations, as
+// What the QP on the feet is built from: the contact wrenches and R's joint accelerations as
 // affine functions of R's torques, against the dense KKT solve.
-TEST_F(CoupledDynamicsTest, ContactGainAndJointAccelerationMapMatchTheKktSolve) {
+TEST_F(CoupledDynamicsTest, RobotTorqueMapsMatchTheKktSolve) {
   for (int n = 0; n < 20; ++n) {
     randomize(H_);
     randomize(R_);
@@ -180,16 +180,13 @@ TEST_F(CoupledDynamicsTest, ContactGainAndJointAccelerationMapMatchTheKktSolve) 
     const Joints tau_H = random_torque(20.0), tau_R = random_torque(20.0);
     coupled_.set_partner_torques(tau_H);
     const KktSolution ref = kkt(H_, R_, coupled_, tau_H, tau_R);
-    for (int i = 0; i < contacts.count(); ++i) {
-      Eigen::Matrix<double, 6, kN> G;
-      Eigen::Matrix<double, 6, 1> w0;
-      coupled_.contact_gain(i, G, w0);
-      const Eigen::Matrix<double, 6, 1> w = G * tau_R + w0;
-      EXPECT_LT((w - ref.f.segment<6>(6 * i)).norm(), 1e-9 * (1.0 + ref.f.norm())) << i;
-    }
+    Coupled::RowsBy<kN> G2;
+    Coupled::RowsVector f_free;
     Eigen::Matrix<double, kN, kN> Hmap;
     Joints a0;
-    coupled_.joint_acceleration_map(Hmap, a0);
+    coupled_.robot_torque_maps(G2, f_free, Hmap, a0);
+    const Eigen::VectorXd f = G2 * tau_R + f_free;
+    EXPECT_LT((f - ref.f).norm(), 1e-9 * (1.0 + ref.f.norm()));
     const Joints dds = Hmap * tau_R + a0;
     const Joints dds_ref = ref.dV.segment<kN>(kNv + 6);
     EXPECT_LT((dds - dds_ref).norm(), 1e-9 * (1.0 + dds_ref.norm()));

@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
+#include "sim_experiment.hpp"
 #include "sit_to_stand_run.hpp"
 
 namespace {
@@ -33,6 +36,21 @@ void expect_balanced_seated(const RunSummary& r) {
   EXPECT_LT(r.max_base_tilt_rad, 15.0 * M_PI / 180.0);
   EXPECT_GT(end.chair_force_N, 100.0) << "still sitting on the chair";
   EXPECT_LE(r.max_torque_over_limit_Nm, 0.0);
+}
+
+// The seated posture is read from the scene by joint name; a model without one of those joints
+// must be refused by name, not given a 0 rad posture.
+TEST(SimExperiment, ARobotModelWithoutAPostureJointIsRefusedByName) {
+  pact::demo::SimExperiment e = pact::demo::make_sim_experiment({});
+  for (auto& j : e.scene.robot.model.joints) {
+    if (j.name == "l_knee") j.name = "left_knee";
+  }
+  try {
+    pact::demo::adapt_to_scene(e);
+    FAIL() << "accepted a model without l_knee";
+  } catch (const std::invalid_argument& x) {
+    EXPECT_NE(std::string(x.what()).find("'l_knee'"), std::string::npos) << x.what();
+  }
 }
 
 TEST(SitToStandSim, BalancesSeatedWithThePartnerHoldingTheBar) {

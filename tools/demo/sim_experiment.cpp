@@ -1,5 +1,8 @@
 #include "sim_experiment.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "pact/sim/agent_model.hpp"
 #include "pact/sim/sit_to_stand_scene.hpp"
 #include "pact_icub_algorithms.hpp"
@@ -42,7 +45,9 @@ void adapt_to_scene(SimExperiment& e) {
     for (std::size_t j = 0; j < robot.model.joints.size(); ++j) {
       if (robot.model.joints[j].name == joint) return robot.pose.joints_rad[j];
     }
-    return 0.0;
+    // A model without the joint would silently get a 0 rad posture: refuse it instead.
+    throw std::invalid_argument(std::string("sim experiment: the robot model has no joint '") +
+                                joint + "' to take the seated posture from");
   };
   for (int s = 0; s < 2; ++s) {
     firmware::PostureReference& p = st.states[s].posture_rad;

@@ -29,7 +29,8 @@ struct SimExperiment {
 
 SimExperiment make_sim_experiment(const ExperimentOptions& options);
 // The state machine's design-note values adapted to this model and the scene (called by
-// make_sim_experiment).
+// make_sim_experiment). Throws std::invalid_argument, naming the joint, if the robot's model
+// lacks a joint whose seated angle it takes.
 void adapt_to_scene(SimExperiment& e);
 
 }  // namespace pact::demo

@@ -21,6 +21,33 @@ using Controller = firmware::SitToStandController<Model, Model>;
 constexpr int kN = Model::kNumJoints;
 using firmware::ControlMode;
 
+// The log matches the controller's contacts (generated FrameId values) against the plant's
+// sensor sites (indices into the scene model's frames). Both come from the same generated
+// tables, so they agree; this checks it rather than assuming it.
+bool sites_match_controller_frames(const sim::Scene& scene) {
+  using FR = Model::FrameId;
+  const struct {
+    hal::WrenchSite site;
+    FR frame;
+    const char* name;
+  } sites[4] = {{hal::WrenchSite::kLeftHand, FR::l_hand_contact, "l_hand_contact"},
+                {hal::WrenchSite::kRightHand, FR::r_hand_contact, "r_hand_contact"},
+                {hal::WrenchSite::kLeftFoot, FR::l_sole, "l_sole"},
+                {hal::WrenchSite::kRightFoot, FR::r_sole, "r_sole"}};
+  const auto& frames = scene.robot.sites.wrench_frame;
+  for (const auto& s : sites) {
+    const int i = frames[static_cast<int>(s.site)];
+    if (i != static_cast<int>(s.frame) || i < 0 ||
+        i >= static_cast<int>(scene.robot.model.frames.size()) ||
+        scene.robot.model.frames[static_cast<std::size_t>(i)].name != s.name) {
+      std::fprintf(stderr, "pact demo: the plant's %s sensor is not the controller's frame %d\n",
+                   s.name, static_cast<int>(s.frame));
+      return false;
+    }
+  }
+  return true;
+}
+
 double tilt_of(const Eigen::Isometry3d& T) {
   return std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0));
 }
@@ -105,6 +132,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   const SimExperiment e = make_sim_experiment(o.experiment);
   const sim::Scene& scene = e.scene;
   const sim::PlantConfig& pc = e.plant;
+  if (!sites_match_controller_frames(scene)) return {};
   sim::Plant plant(scene, pc);
   sim::SimBackend<kN, kN> backend(plant);
   if (backend.start() != hal::Status::kOk) {

@@ -252,44 +252,26 @@ TEST_F(ControllerTick, OnTheFeetTheQpAllocatesNothing) {
 
 // The guard is what runs on the feet without the QP (contact_qp off).
 TEST(ControllerTickGuard, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
-  using pact::hal::WrenchSite;
-  using FR = Model::FrameId;
   pact::firmware::ControllerConfig config;
   config.contact_qp = false;
-  auto controller_ = std::make_unique<Controller>(config);
-  ASSERT_TRUE(controller_->init(seated_frame(0.0)));
-  Commands cmd_;
-  TickStatus status_;
-  Sensors s = seated_frame(0.0);
-  auto set_force = [&](WrenchSite site, FR frame, const Eigen::Vector3d& world) {
-    const Eigen::Vector3d local =
-        controller_->robot_data().frame_rotation[static_cast<int>(frame)].transpose() * world;
-    s.robot.wrenches[static_cast<int>(site)].wrench = {local.x(), local.y(), local.z(), 0, 0, 0};
-  };
+  auto controller = std::make_unique<Controller>(config);  // too large for the stack
+  ASSERT_TRUE(controller->init(seated_frame(0.0)));
+  Commands cmd;
+  TickStatus status;
   const J ankles[4] = {J::l_ankle_pitch, J::l_ankle_roll, J::r_ankle_pitch, J::r_ankle_roll};
-  int checked = 0, limited = 0;
-  for (int k = 1; k <= 5000; ++k) {
-    s.time_s = 0.001 * k;
-    const bool on_feet = status_.state == pact::firmware::SitToStandState::kTransferToFeet;
-    const double foot_N = k < 3100 ? 0.0 : on_feet ? 10.0 : 80.0;  // light once on the feet
-    set_force(WrenchSite::kLeftHand, FR::l_hand_contact, {20.0, 0.0, 0.0});
-    set_force(WrenchSite::kRightHand, FR::r_hand_contact, {20.0, 0.0, 0.0});
-    set_force(WrenchSite::kLeftFoot, FR::l_sole, {0.0, 0.0, foot_N});
-    set_force(WrenchSite::kRightFoot, FR::r_sole, {0.0, 0.0, foot_N});
-    controller_->tick(s, cmd_, status_);
-    ASSERT_EQ(status_.faults, 0u);
-    if (on_feet && status_.state == pact::firmware::SitToStandState::kTransferToFeet) {
-      ++checked;
-      const pact::firmware::CopBox box;
-      for (int a = 0; a < 4; ++a) {
-        const double arm =
-            a % 2 == 0 ? std::min(-box.x_min, box.x_max) : std::min(-box.y_min, box.y_max);
-        const int j = static_cast<int>(ankles[a]);
-        EXPECT_LE(std::abs(cmd_.joints[j].setpoint), 10.0 * arm + 1e-9) << Model::kJointNames[j];
-        limited += (status_.torque_limited_joints >> j) & 1u;
-      }
+  const pact::firmware::CopBox box;
+  int limited = 0;
+  // The soles carry 10 N each once on the feet: |tau| <= 10 N times the distance to the edge.
+  const int checked = run_onto_the_feet(*controller, cmd, status, [&] {
+    for (int a = 0; a < 4; ++a) {
+      const double arm =
+          a % 2 == 0 ? std::min(-box.x_min, box.x_max) : std::min(-box.y_min, box.y_max);
+      const int j = static_cast<int>(ankles[a]);
+      EXPECT_LE(std::abs(cmd.joints[j].setpoint), 10.0 * arm + 1e-9) << Model::kJointNames[j];
+      limited += (status.torque_limited_joints >> j) & 1u;
     }
-  }
+  });
+  ASSERT_GE(checked, 0) << "a fault on the way onto the feet";
   EXPECT_GT(checked, 100) << "the state machine reached the feet";
   EXPECT_GT(limited, 0) << "the guard was active, not merely unneeded";
 }

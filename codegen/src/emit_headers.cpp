@@ -312,6 +312,7 @@ std::string emit_algorithms_header(const EmitContext& c) {
   w.line("using FrameId = " + c.ns() + "::FrameId;");
   w.line("using Joint = " + c.ns() + "::Joint;");
   w.line("static constexpr double kTotalMass_kg = " + c.ns() + "::kTotalMass_kg;");
+  w.line("static constexpr double kGravity_m_s2 = " + c.ns() + "::kGravity_m_s2;");
   w.line("static constexpr const auto& kJointLimits = " + c.ns() + "::kJointLimits;");
   w.line("static constexpr const auto& kJointNames = " + c.ns() + "::kJointNames;");
   w.line("static constexpr const auto& kFrameNames = " + c.ns() + "::kFrameNames;");

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "control/momentum_observer.hpp"
 #include "control/momentum_task.hpp"
 #include "control/partner_aware_law.hpp"
 #include "statemachine/sit_to_stand.hpp"
@@ -58,6 +59,18 @@ struct QpSettings {
   int max_iterations = 200;
 };
 
+// A task on the base's orientation, a term of the QP on the feet: the pelvis's roll and pitch
+// accelerations toward -stiffness * angle - damping * rate (angles of the base's z axis from
+// the world's). The posture alone does not bring the pelvis up: in the closed chain of feet,
+// arms and bar its joint-space torques cancel (docs/simulation.md).
+struct BaseOrientationTask {
+  bool enabled = false;
+  double weight = 3.0;          // per (rad/s^2)^2, against the momentum rows' N^2 and (N m)^2
+  double stiffness_1_s2 = 5.0;  // slow, overdamped: it corrects a lean over seconds
+  double damping_1_s = 15.0;
+  bool roll = true;  // off: pitch only
+};
+
 struct ControllerConfig {
   double period_s = 0.001;
   ControlMode mode = ControlMode::kPartnerAware;
@@ -82,6 +95,11 @@ struct ControllerConfig {
   double torque_limit_Nm = 60.0;       // saturation; the model's effort limit if lower
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
   SensorLimits sensor_limits{};
+  // For standing, both act only in the final state once its CoM move has ended (off by
+  // default: on the nominal run they make the robot stand; with 5 % mass error and noise on
+  // together it falls, see docs/simulation.md).
+  MomentumObserverConfig momentum_observer{};
+  BaseOrientationTask base_orientation{};
 
   // Where the agents are at start: the world pose of each one's anchor contact frame (the
   // robot's left thigh contact on the chair, the partner's left sole on the ground).

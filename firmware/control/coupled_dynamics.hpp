@@ -116,11 +116,13 @@ class CoupledDynamics {
   }
 
   // Everything R's torques do, as affine maps at the partner torques of set_partner_torques:
-  // the contact wrenches f* = G2 tau_R + f_free and R's joint accelerations
-  // dds = H tau_R + a0 (from M_R dnu = B_R tau_R + Q_R^T f* - h_R). One mass matrix solve per
-  // joint twice and a Gamma solve on kNR columns: for the QP on the feet.
+  // the contact wrenches f* = G2 tau_R + f_free, R's joint accelerations dds = H tau_R + a0
+  // and its base's acceleration dnu_base = H_base tau_R + a0_base (mixed representation:
+  // linear, then angular; from M_R dnu = B_R tau_R + Q_R^T f* - h_R). One mass matrix solve
+  // per joint twice and a Gamma solve on kNR columns: for the QP on the feet.
   void robot_torque_maps(RowsBy<kNR>& G2, RowsVector& f_free, Eigen::Matrix<double, kNR, kNR>& H,
-                         JointsR& a0) const noexcept {
+                         JointsR& a0, Eigen::Matrix<double, 6, kNR>& H_base,
+                         Eigen::Matrix<double, 6, 1>& a0_base) const noexcept {
     Eigen::Matrix<double, kNvR, kNR> X;  // M_R^-1 B_R
     for (int j = 0; j < kNR; ++j) {
       DofsR x = DofsR::Unit(6 + j);
@@ -136,10 +138,13 @@ class CoupledDynamics {
       X.col(j) += y;
     }
     H = X.template bottomRows<kNR>();
+    H_base = X.template topRows<6>();
     wrenches_from_push(partner_push_, JointsR::Zero(), f_free);
     DofsR y = QR_.transpose() * f_free;
     ModelR::solve_mass_matrix(*dR_, y.data());
-    a0 = (y - uR_).template tail<kNR>();
+    y -= uR_;
+    a0 = y.template tail<kNR>();
+    a0_base = y.template head<6>();
   }
 
   // G1 = -Gamma^-1 Q_H M_H^-1 B_H and G2 = -Gamma^-1 Q_R M_R^-1 B_R, explicitly: one mass

@@ -6,12 +6,15 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "control/contact_set.hpp"
 #include "control/controller_config.hpp"
 #include "control/coupled_dynamics.hpp"
 #include "control/dual_active_set_qp.hpp"
+#include "control/momentum_observer.hpp"
 #include "control/momentum_task.hpp"
 #include "control/partner_aware_law.hpp"
 #include "control/sensor_check.hpp"
@@ -38,7 +41,10 @@ class SitToStandController {
   using Vector6 = Eigen::Matrix<double, 6, 1>;
 
   explicit SitToStandController(const ControllerConfig& config) noexcept
-      : config_(config), machine_(config.sit_to_stand), task_(config.momentum) {
+      : config_(config),
+        machine_(config.sit_to_stand),
+        task_(config.momentum),
+        observer_(config.momentum_observer) {
     set_postural_gains();
     // The task as in state 2: the angular-momentum rows (K_d, K_p, K_D) weighted, so that the
     // trunk may lean.
@@ -92,6 +98,8 @@ class SitToStandController {
     machine_.reset(s.time_s);
     com_reference_.hold(dR_.com_position_m);
     task_.reset(ModelR::kTotalMass_kg, dR_.com_position_m, dR_.com_position_m);
+    observer_.reset();
+    observer_bias_.setZero();
     JointsR measured;
     for (int j = 0; j < kNR; ++j) measured(j) = s.robot.joints[j].position_rad;
     posture_reference_.hold(measured);  // from where the robot is, so nothing jumps
@@ -151,6 +159,15 @@ class SitToStandController {
     Vector6 b_H, c;
     coupled_.set_partner_torques(tau_H);
     coupled_.robot_momentum_task(A, b_H, c);
+    standing_ = standing_after_lift(s.time_s);
+    if (standing_ && config_.momentum_observer.enabled) {
+      observer_.update(measured_momentum_rate_now(s), dt_s);
+      observer_bias_ = observer_.bias();
+    } else {
+      observer_.reset();
+      observer_bias_.setZero();
+    }
+    c += observer_bias_;
 
     // Postural torque for the null space: PD toward the state's posture plus gravity.
     const JointsR posture = posture_reference_.sample(s.time_s).position;
@@ -199,6 +216,7 @@ class SitToStandController {
     coupled_.contact_wrenches(tau, wrenches_);
     chi_rate_model_.noalias() = A * tau;
     chi_rate_model_ += b_H + c;
+    observer_.set_prediction(chi_rate_model_ - observer_bias_);
   }
 
   // Saturation without losing the task: a joint over its limit is held at the limit and the
@@ -244,7 +262,8 @@ class SitToStandController {
     q.noalias() = D.transpose() * terms_.bracket;
     q -= w_posture.cwiseProduct(tau_0);
 
-    coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_);
+    coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_, qp_base_H_, qp_base_a0_);
+    if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(P, q);
     qp_.clear();
     add_sole_limits();
     for (int j = 0; j < kNR; ++j) {
@@ -260,6 +279,53 @@ class SitToStandController {
     for (int j = 0; j < kNR; ++j) {
       if (std::abs(tau(j)) >= torque_limit_(j) - 1e-9) limited_ |= 1u << j;  // at a bound
     }
+  }
+
+  // The pelvis's roll and pitch accelerations (rows of the base's acceleration map, world
+  // axes) toward -k angle - d rate, as a least-squares term |h^T tau + a0 - target|^2 w.
+  void add_base_orientation_task(Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept {
+    const BaseOrientationTask& g = config_.base_orientation;
+    const Eigen::Matrix3d& R = robot_estimator_.configuration().base_rotation;
+    const Eigen::Vector3d omega = robot_estimator_.velocity().template segment<3>(3);
+    // The base's z axis in the world, (R02, R12, R22): turned about world x by the roll and
+    // about world y by the pitch.
+    const double angle_rad[2] = {std::atan2(-R(1, 2), R(2, 2)), std::atan2(R(0, 2), R(2, 2))};
+    for (int k = g.roll ? 0 : 1; k < 2; ++k) {
+      const JointsR h = qp_base_H_.row(3 + k).transpose();
+      const double target = -g.stiffness_1_s2 * angle_rad[k] - g.damping_1_s * omega(k);
+      P.noalias() += g.weight * h * h.transpose();
+      q.noalias() += g.weight * (qp_base_a0_(3 + k) - target) * h;
+    }
+  }
+
+  // Standing: the final state, once its CoM move has ended.
+  bool standing_after_lift(double t_s) const noexcept {
+    return machine_.state() == SitToStandState::kLift &&
+           t_s >= machine_.state_entry_time_s() + machine_.parameters().com_duration_s;
+  }
+
+  // The momentum rate the robot's wrench sensors measure (hands, soles, upper legs) and gravity.
+  Vector6 measured_momentum_rate_now(const Sensors& s) const noexcept {
+    using FR = typename ModelR::FrameId;
+    using hal::WrenchSite;
+    const std::pair<WrenchSite, FR> sites[hal::kNumWrenchSites] = {
+        {WrenchSite::kLeftHand, FR::l_hand_contact},
+        {WrenchSite::kRightHand, FR::r_hand_contact},
+        {WrenchSite::kLeftFoot, FR::l_sole},
+        {WrenchSite::kRightFoot, FR::r_sole},
+        {WrenchSite::kLeftUpperLeg, FR::l_upper_leg_contact},
+        {WrenchSite::kRightUpperLeg, FR::r_upper_leg_contact}};
+    std::array<WorldWrench, hal::kNumWrenchSites> w;
+    for (int i = 0; i < hal::kNumWrenchSites; ++i) {
+      const hal::WrenchSample& x = s.robot.wrench(sites[i].first);
+      const int f = static_cast<int>(sites[i].second);
+      const Eigen::Matrix3d& R = dR_.frame_rotation[f];
+      w[i].position_m = dR_.frame_position_m[f];
+      w[i].force_N = R * Eigen::Vector3d(x.wrench[0], x.wrench[1], x.wrench[2]);
+      w[i].moment_Nm = R * Eigen::Vector3d(x.wrench[3], x.wrench[4], x.wrench[5]);
+    }
+    return measured_momentum_rate(w.data(), hal::kNumWrenchSites, dR_.com_position_m,
+                                  ModelR::kTotalMass_kg, ModelR::kGravity_m_s2);
   }
 
   // Each sole's wrench w = [f; m] (world axes, m about the sole frame's origin) is affine in
@@ -526,6 +592,7 @@ class SitToStandController {
       st.chi_desired[k] = task_.desired()(k);
       st.chi_error[k] = task_.error()(k);
       st.chi_rate_model[k] = chi_rate_model_(k);
+      st.momentum_rate_bias[k] = observer_bias_(k);
     }
     const auto ref = com_reference_.sample(s.time_s);
     for (int k = 0; k < 3; ++k) {
@@ -575,6 +642,9 @@ class SitToStandController {
   PartnerAwareLaw<6, kNR> law_;
   LawTerms<6> terms_;
   Vector6 chi_rate_model_ = Vector6::Zero();
+  MomentumObserver observer_;
+  Vector6 observer_bias_ = Vector6::Zero();  // the observer's estimate, as added to c this tick
+  bool standing_ = false;                    // standing_after_lift, this tick
   MinJerk<3> com_reference_;
   BaseEstimator<ModelR> robot_estimator_;
   BaseEstimator<ModelH> partner_estimator_;
@@ -597,6 +667,8 @@ class SitToStandController {
   typename CoupledDynamics<ModelH, ModelR>::RowsVector qp_f_free_;
   Eigen::Matrix<double, kNR, kNR> qp_H_;  // dds = H tau + a0
   JointsR qp_a0_;
+  Eigen::Matrix<double, 6, kNR> qp_base_H_;  // dnu_base = H_base tau + a0_base
+  Vector6 qp_base_a0_;
   std::uint64_t qp_failures_ = 0;
   double last_time_s_ = 0.0;
 };

@@ -45,6 +45,9 @@ struct TickStatus {
   // The momentum rate the coupled model predicts for the commanded (saturated) torques,
   // A tau + b_H + c: against the measured rate it shows how far the model is from the plant.
   std::array<double, 6> chi_rate_model{};
+  // The momentum observer's estimate of the model's error on that rate, included in it (zero
+  // when the observer is off or not yet acting).
+  std::array<double, 6> momentum_rate_bias{};
   std::array<double, 3> com_m{};
   std::array<double, 3> com_desired_m{};
 

@@ -2,9 +2,12 @@
 // without allocating; faults (NaN, impossible or invalid samples) latch the safe state.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "allocation_counter.hpp"
 #include "control/sit_to_stand_controller.hpp"
@@ -167,10 +170,14 @@ TEST_F(ControllerTick, AHandPullStartsTheCoMMove) {
 
 // On the feet the ankles may not ask more of a sole than its normal force can react inside the
 // CoP box (|tau| <= Fz * distance to the nearest edge); seated, they are not so limited.
-// Drives the tick from seated into state 3 with synthetic hand pulls and foot loads (light once
-// on the feet, so that the soles' limits bind), calling check() on every tick on the feet.
+// Drives the tick from seated onto the feet with synthetic hand pulls and foot loads, calling
+// check() on every tick on the feet. The soles carry on_feet_N each there: light (10 N), the
+// soles' limits bind and the robot stays in state 3; over the state machine's 50 N it goes on
+// to state 4.
 template <typename Check>
-int run_onto_the_feet(Controller& controller, Commands& cmd, TickStatus& status, Check check) {
+int run_onto_the_feet(Controller& controller, Commands& cmd, TickStatus& status, Check check,
+                      double on_feet_N = 10.0, int ticks = 5000) {
+  using pact::firmware::SitToStandState;
   using pact::hal::WrenchSite;
   using FR = Model::FrameId;
   Sensors s = seated_frame(0.0);
@@ -180,17 +187,17 @@ int run_onto_the_feet(Controller& controller, Commands& cmd, TickStatus& status,
     s.robot.wrenches[static_cast<int>(site)].wrench = {local.x(), local.y(), local.z(), 0, 0, 0};
   };
   int checked = 0;
-  for (int k = 1; k <= 5000; ++k) {
+  for (int k = 1; k <= ticks; ++k) {
     s.time_s = 0.001 * k;
-    const bool on_feet = status.state == pact::firmware::SitToStandState::kTransferToFeet;
-    const double foot_N = k < 3100 ? 0.0 : on_feet ? 10.0 : 80.0;
+    const bool on_feet = status.state >= SitToStandState::kTransferToFeet;
+    const double foot_N = k < 3100 ? 0.0 : on_feet ? on_feet_N : 80.0;
     set_force(WrenchSite::kLeftHand, FR::l_hand_contact, {20.0, 0.0, 0.0});
     set_force(WrenchSite::kRightHand, FR::r_hand_contact, {20.0, 0.0, 0.0});
     set_force(WrenchSite::kLeftFoot, FR::l_sole, {0.0, 0.0, foot_N});
     set_force(WrenchSite::kRightFoot, FR::r_sole, {0.0, 0.0, foot_N});
     controller.tick(s, cmd, status);
     if (status.faults != 0) return -1;
-    if (on_feet && status.state == pact::firmware::SitToStandState::kTransferToFeet) {
+    if (on_feet && status.state >= SitToStandState::kTransferToFeet) {
       ++checked;
       check();
     }
@@ -274,6 +281,75 @@ TEST(ControllerTickGuard, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
   ASSERT_GE(checked, 0) << "a fault on the way onto the feet";
   EXPECT_GT(checked, 100) << "the state machine reached the feet";
   EXPECT_GT(limited, 0) << "the guard was active, not merely unneeded";
+}
+
+// Standing (state 4 once its CoM move has ended) the momentum observer and the base-orientation
+// task act, and nothing else changes: until then the commands are those of a controller without
+// them, bit for bit. The synthetic frame never moves, so the sensors' momentum rate (160 N on
+// the feet and 40 N forward on the hands against the robot's weight) is far from what the
+// model predicts: the observer's estimate must grow from zero.
+TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) {
+  if (!pact::test::allocation_counting_available()) GTEST_SKIP() << "no counting under ASan";
+  using pact::firmware::SitToStandState;
+  pact::firmware::ControllerConfig with;
+  with.momentum_observer.enabled = true;
+  with.base_orientation.enabled = true;
+  auto a = std::make_unique<Controller>(with);
+  auto b = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
+  ASSERT_TRUE(a->init(seated_frame(0.0)));
+  ASSERT_TRUE(b->init(seated_frame(0.0)));
+  Commands cmd_b;
+  TickStatus status_b;
+  std::vector<std::array<double, Model::kNumJoints>> before, standing;  // reserved: no growth
+  before.reserve(10000);
+  standing.reserve(10000);
+  const int ticks = 9000;
+  run_onto_the_feet(
+      *b, cmd_b, status_b,
+      [&] {
+        std::array<double, Model::kNumJoints> t{};
+        for (int j = 0; j < Model::kNumJoints; ++j) t[j] = cmd_b.joints[j].setpoint;
+        before.push_back(t);
+      },
+      80.0, ticks);
+  ASSERT_EQ(status_b.state, SitToStandState::kLift);
+
+  Commands cmd;
+  TickStatus status;
+  std::size_t allocations = 0;
+  int k = 0, same_before = 0, standing_ticks = 0, differ_standing = 0, biased = 0;
+  {
+    pact::test::AllocationCounter counter;
+    run_onto_the_feet(
+        *a, cmd, status,
+        [&] {
+          const auto& sm = a->state_machine();
+          const bool up = sm.state() == SitToStandState::kLift &&
+                          status.time_s >= sm.state_entry_time_s() + sm.parameters().com_duration_s;
+          double d = 0.0;
+          for (int j = 0; j < Model::kNumJoints; ++j) {
+            d = std::max(d, std::abs(cmd.joints[j].setpoint - before[k][j]));
+          }
+          ++k;
+          double bias = 0.0;
+          for (double x : status.momentum_rate_bias) bias = std::max(bias, std::abs(x));
+          if (!up) {
+            same_before += d == 0.0 && bias == 0.0;
+          } else {
+            ++standing_ticks;
+            differ_standing += d > 1e-6;
+            biased += bias > 1.0;
+          }
+        },
+        80.0, ticks);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  ASSERT_EQ(k, static_cast<int>(before.size()));
+  EXPECT_GT(standing_ticks, 1000) << "the run reached standing";
+  EXPECT_EQ(same_before, k - standing_ticks) << "before standing, the same commands";
+  EXPECT_GT(differ_standing, standing_ticks - 5) << "standing, other commands";
+  EXPECT_GT(biased, standing_ticks / 2) << "the observer saw the model's error";
 }
 
 }  // namespace

@@ -168,8 +168,8 @@ TEST_F(CoupledDynamicsTest, WrenchesEqualTheKktMultiplierAndKeepTheConstraints) 
   }
 }
 
-// What the QP on the feet is built from: the contact wrenches and R's joint accelerations as
-// affine functions of R's torques, against the dense KKT solve.
+// What the QP on the feet is built from: the contact wrenches and R's joint and base accelerations
+// as affine functions of R's torques, against the dense KKT solve.
 TEST_F(CoupledDynamicsTest, RobotTorqueMapsMatchTheKktSolve) {
   for (int n = 0; n < 20; ++n) {
     randomize(H_);
@@ -184,12 +184,17 @@ TEST_F(CoupledDynamicsTest, RobotTorqueMapsMatchTheKktSolve) {
     Coupled::RowsVector f_free;
     Eigen::Matrix<double, kN, kN> Hmap;
     Joints a0;
-    coupled_.robot_torque_maps(G2, f_free, Hmap, a0);
+    Eigen::Matrix<double, 6, kN> Hbase;
+    Eigen::Matrix<double, 6, 1> a0_base;
+    coupled_.robot_torque_maps(G2, f_free, Hmap, a0, Hbase, a0_base);
     const Eigen::VectorXd f = G2 * tau_R + f_free;
     EXPECT_LT((f - ref.f).norm(), 1e-9 * (1.0 + ref.f.norm()));
     const Joints dds = Hmap * tau_R + a0;
     const Joints dds_ref = ref.dV.segment<kN>(kNv + 6);
     EXPECT_LT((dds - dds_ref).norm(), 1e-9 * (1.0 + dds_ref.norm()));
+    const Eigen::Matrix<double, 6, 1> dnu_base = Hbase * tau_R + a0_base;
+    const Eigen::Matrix<double, 6, 1> dnu_base_ref = ref.dV.segment<6>(kNv);
+    EXPECT_LT((dnu_base - dnu_base_ref).norm(), 1e-9 * (1.0 + dnu_base_ref.norm()));
   }
 }
 

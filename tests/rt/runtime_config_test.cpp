@@ -19,6 +19,7 @@ TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
       "rt.lock_memory = false\n"
       "rt.prefault_stack_bytes = 65536\n"
       "controller.mode = cancel\n"
+      "controller.standing_tasks = true\n"
       "run.autostart = yes\n"
       "run.duration_s = 5\n"
       "log.path = /var/log/pact.log\n"
@@ -40,6 +41,7 @@ TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
   EXPECT_FALSE(c.realtime.lock_memory);
   EXPECT_EQ(c.realtime.prefault_stack_bytes, 65536u);
   EXPECT_EQ(c.controller_mode, "cancel");
+  EXPECT_TRUE(c.standing_tasks);
   EXPECT_TRUE(c.autostart);
   EXPECT_DOUBLE_EQ(c.duration_s, 5.0);
   EXPECT_EQ(c.log_path, "/var/log/pact.log");

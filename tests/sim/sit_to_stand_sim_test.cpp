@@ -1,9 +1,10 @@
 // The firmware's controller on the simulated plant, through the HAL, in lockstep. What holds
 // today: seated balancing with the bar held (also with model and sensor errors), the helping
 // partner's pull detected at the right time, the robot leaving the seat, reaching state 4,
-// raising its CoM to the lift's height and staying up. The full stand-up does not yet succeed
-// (the robot's pelvis leans back 20 degrees, see docs/simulation.md): its criteria are written
-// down in a disabled test.
+// raising its CoM to the lift's height and staying up; with the standing tasks, the full
+// stand-up of the nominal run. With the defaults the pelvis stays 20 degrees back, and with the
+// standing tasks under mass error and noise the robot falls (docs/simulation.md): those
+// criteria are written down in disabled tests.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -148,20 +149,48 @@ TEST(SitToStandSim, WithFivePercentMassErrorAndNoiseItReachesTheLiftHeightToo) {
   expect_up_and_holding(pact::demo::run_sit_to_stand(o));
 }
 
-// The acceptance criteria of the stand-up. It does not hold yet: the robot stays up on its feet
-// but its pelvis leans back 20 degrees (docs/simulation.md), so it is disabled rather than
-// loosened.
-TEST(SitToStandSim, DISABLED_StandsUpWithHelpWithinTwentySeconds) {
-  RunOptions o;
-  o.duration_s = 20.0;
-  const RunSummary r = pact::demo::run_sit_to_stand(o);
+// The acceptance criteria of the stand-up (issue 4).
+void expect_stood_up(const RunSummary& r) {
   ASSERT_EQ(r.states.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(r.states[k].state, k + 1);
+  EXPECT_LT(r.states[3].time_s, 20.0);
   EXPECT_EQ(r.faults, 0u);
   EXPECT_NEAR(r.final_com_height_m, r.final_com_height_ref_m, 0.02);
   EXPECT_LT(r.final_base_tilt_rad, 10.0 * M_PI / 180.0);  // standing (it leans while seated)
   EXPECT_TRUE(r.final_feet_only);
   EXPECT_LE(r.max_torque_over_limit_Nm, 0.0);
+  EXPECT_TRUE(r.stood_up);
+}
+
+// With the standing tasks (the momentum observer and the base-orientation task, after the
+// lift) the nominal run stands: 6.7 degrees of tilt at 20 s, CoM within 0.1 mm of its
+// reference. Without them the pelvis stays 20 degrees back (docs/simulation.md).
+TEST(SitToStandSim, WithTheStandingTasksItStandsUpWithinTwentySeconds) {
+  RunOptions o;
+  o.duration_s = 20.0;
+  o.keep_records = false;
+  o.experiment.standing_tasks = true;
+  expect_stood_up(pact::demo::run_sit_to_stand(o));
+}
+
+// Not yet: with the controller's defaults the pelvis leans back 20 degrees, and with the
+// standing tasks, 5 % mass error and noise on together, the robot falls at 13.2 s. Disabled
+// rather than loosened.
+TEST(SitToStandSim, DISABLED_StandsUpWithHelpWithinTwentySeconds) {
+  RunOptions o;
+  o.duration_s = 20.0;
+  o.keep_records = false;
+  expect_stood_up(pact::demo::run_sit_to_stand(o));
+}
+
+TEST(SitToStandSim, DISABLED_WithTheStandingTasksFivePercentMassErrorAndNoiseItStandsUpToo) {
+  RunOptions o;
+  o.duration_s = 20.0;
+  o.keep_records = false;
+  o.experiment.standing_tasks = true;
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.sensor_noise = true;
+  expect_stood_up(pact::demo::run_sit_to_stand(o));
 }
 
 TEST(SitToStandSim, APassivePartnerNeverTriggersTheMove) {

@@ -1,7 +1,8 @@
 // pact_demo: the two-robot sit-to-stand in simulation (see tools/pact demo).
 //   pact_demo [--out DIR] [--mode partner_aware|cancel|robot_only]
 //             [--partner helping|passive|opposing] [--duration S] [--mass-error F]
-//             [--noise] [--delay] [--no-bar] [--compare]
+//             [--noise] [--delay] [--no-bar] [--standing-tasks]
+//             [--compare]
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -15,7 +16,7 @@ int usage(const char* why) {
   std::fprintf(why ? stderr : stdout,
                "%s%susage: pact_demo [--out DIR] [--mode partner_aware|cancel|"
                "robot_only] [--partner helping|passive|opposing] [--duration S] "
-               "[--mass-error F] [--noise] [--delay] [--no-bar] [--compare]\n",
+               "[--mass-error F] [--noise] [--delay] [--no-bar] [--standing-tasks] [--compare]\n",
                why ? "pact_demo: " : "", why ? (std::string(why) + "\n").c_str() : "");
   return why ? 2 : 0;
 }
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
       o.experiment.sensor_noise = true;
     } else if (a == "--delay") {
       o.experiment.one_tick_delay = true;
+    } else if (a == "--standing-tasks") {
+      o.experiment.standing_tasks = true;
     } else if (a == "--no-bar") {
       o.experiment.bar = false;
     } else if (a == "--compare") {

@@ -23,6 +23,8 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
   e.plant.one_tick_delay = o.one_tick_delay;
   e.controller.mode = o.mode;
   e.controller.bar_held = o.bar;
+  e.controller.momentum_observer.enabled = o.standing_tasks;
+  e.controller.base_orientation.enabled = o.standing_tasks;
   e.controller.period_s = e.plant.period_s;
   const Eigen::Isometry3d ra = sim::start_pose(e.scene, sim::Agent::kRobot, "l_upper_leg_contact");
   const Eigen::Isometry3d pa = sim::start_pose(e.scene, sim::Agent::kPartner, "l_sole");

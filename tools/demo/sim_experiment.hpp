@@ -18,6 +18,8 @@ struct ExperimentOptions {
   bool sensor_noise = false;
   bool one_tick_delay = false;
   bool bar = true;
+  // The controller's standing tasks (momentum observer and base orientation) after the lift.
+  bool standing_tasks = false;
 };
 
 struct SimExperiment {

@@ -94,6 +94,8 @@ std::string apply(std::string_view key, std::string_view v, RuntimeConfig& c) {
       return "expected partner_aware, cancel or robot_only, got '" + std::string(v) + "'";
     }
     c.controller_mode = std::string(v);
+  } else if (key == "controller.standing_tasks") {
+    if (!parse_bool(v, c.standing_tasks)) return "expected true or false";
   } else if (key == "run.autostart") {
     if (!parse_bool(v, c.autostart)) return "expected true or false";
   } else if (key == "run.duration_s") {
@@ -181,6 +183,8 @@ const char* runtime_config_keys() {
          "  rt.lock_memory = true              mlockall(MCL_CURRENT | MCL_FUTURE)\n"
          "  rt.prefault_stack_bytes = 262144   stack touched at start\n"
          "  controller.mode = partner_aware    partner_aware | cancel | robot_only\n"
+         "  controller.standing_tasks = false  momentum observer + base orientation after the "
+         "lift\n"
          "  run.autostart = false              enable control at once (else: operator start)\n"
          "  run.duration_s = 0                 stop after this long (0: until shutdown)\n"
          "  log.path =                         binary log file (empty: no log)\n"

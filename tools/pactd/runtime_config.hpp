@@ -40,10 +40,11 @@ struct RuntimeConfig {
   double period_s = 0.001;
   std::uint32_t max_consecutive_overruns = 10;  // 0: overruns are counted, never a fault
   RealtimeSettings realtime;
-  std::string controller_mode = "partner_aware";   // or cancel, robot_only (allowed at init)
-  bool autostart = false;                          // enable control at once (else: operator start)
-  double duration_s = 0.0;                         // stop after this long; 0: until shutdown
-  std::string log_path;                            // binary log; empty: no log
+  std::string controller_mode = "partner_aware";  // or cancel, robot_only (allowed at init)
+  bool standing_tasks = false;  // the momentum observer and base-orientation task after the lift
+  bool autostart = false;       // enable control at once (else: operator start)
+  double duration_s = 0.0;      // stop after this long; 0: until shutdown
+  std::string log_path;         // binary log; empty: no log
   std::uint32_t log_decimation = 1;                // log every n-th tick
   std::string operator_socket = "/tmp/pact.sock";  // empty: no operator socket
   SimBackendSettings sim;

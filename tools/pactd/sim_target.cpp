@@ -64,6 +64,7 @@ std::unique_ptr<Target> make_sim_target(const daemon::RuntimeConfig& c, hal::Clo
   o.robot_mass_error = c.sim.mass_error;
   o.sensor_noise = c.sim.noise;
   o.one_tick_delay = c.sim.one_tick_delay;
+  o.standing_tasks = c.standing_tasks;
   demo::SimExperiment e = demo::make_sim_experiment(o);
   e.plant.period_s = c.period_s;
   e.controller.period_s = c.period_s;

@@ -75,6 +75,8 @@ std::unique_ptr<Target> make_socketcan_target(const daemon::RuntimeConfig& c, st
   pc = ex.partner;
 #endif
   cc.period_s = c.period_s;
+  cc.momentum_observer.enabled = c.standing_tasks;
+  cc.base_orientation.enabled = c.standing_tasks;
   // What every joint board is told at start: the model's position limits and the torque
   // limit the controller saturates at (the board's own limit is then a second line).
   s.nodes.enabled = c.can.sdo_setup;

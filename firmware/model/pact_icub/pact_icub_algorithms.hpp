@@ -50,6 +50,7 @@ struct Model {
   using FrameId = pact::model::pact_icub::FrameId;
   using Joint = pact::model::pact_icub::Joint;
   static constexpr double kTotalMass_kg = pact::model::pact_icub::kTotalMass_kg;
+  static constexpr double kGravity_m_s2 = pact::model::pact_icub::kGravity_m_s2;
   static constexpr const auto& kJointLimits = pact::model::pact_icub::kJointLimits;
   static constexpr const auto& kJointNames = pact::model::pact_icub::kJointNames;
   static constexpr const auto& kFrameNames = pact::model::pact_icub::kFrameNames;

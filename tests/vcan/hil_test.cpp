@@ -6,7 +6,8 @@
 // operator's reset), corrupt frames (counted, ignored; a node whose every frame is corrupt is
 // lost), an EMCY (safe state, the device's fault by the code's class, until reset), a board
 // late beyond the lost threshold (lost, safe state), and a start refused for a board with
-// another protocol version or PDO layout. The wall-clock rate the VM sustained is printed.
+// another protocol version or PDO layout, or one that never answers an SDO. The wall-clock rate
+// the VM sustained is printed.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -24,6 +26,8 @@
 #include "operator_server.hpp"
 #include "pact/hal/device_fault.hpp"
 #include "pact/sim/plant.hpp"
+#include "pact/sim/plant_config.hpp"
+#include "pact/socketcan/node_setup.hpp"
 #include "pact_icub_algorithms.hpp"
 #include "sim_experiment.hpp"
 
@@ -184,6 +188,22 @@ TEST(Hil, SeatedBalancingOverCan) {
       EXPECT_GT(o.torque_limit_Nm, 0.0) << agent << " joint " << j;
       EXPECT_LE(o.torque_limit_Nm, l.effort_Nm + 1e-3) << agent << " joint " << j;
       EXPECT_EQ(o.rpdo_watchdog_syncs, 5);
+      // The partner's boards run its position loops with the experiment's gains; the robot's
+      // are in torque mode and keep their own.
+      const std::string name = model::pact_icub::kJointNames[j];
+      const bool arm =
+          name.find("shoulder") != std::string::npos || name.find("elbow") != std::string::npos;
+      const sim::BoardConfig boards;
+      if (std::string(agent) == "partner") {
+        EXPECT_NEAR(o.position_kp_Nm_rad,
+                    arm ? boards.arm_position_kp_Nm_rad : boards.position_kp_Nm_rad, 1e-4)
+            << "partner joint " << j;
+        EXPECT_NEAR(o.position_kd_Nms_rad,
+                    arm ? boards.arm_position_kd_Nm_s_rad : boards.position_kd_Nm_s_rad, 1e-5)
+            << "partner joint " << j;
+      } else {
+        EXPECT_EQ(o.position_kp_Nm_rad, 0.0) << "robot joint " << j;
+      }
     }
   }
   EXPECT_EQ(r.report.device_faults.size(), 0u);
@@ -341,6 +361,30 @@ TEST(Hil, AWrongProtocolVersionOrPdoLayoutRefusesTheStart) {
             std::string::npos)
       << r.report.error;
   std::printf("refused: %s\n", r.report.error.c_str());
+}
+
+// A board that never answers its SDOs: after the configured tries the start is refused, naming
+// the node and the object it was asked for, before any SYNC.
+TEST(Hil, ABoardThatNeverAnswersAnSdoRefusesTheStart) {
+  const int knee = experiment_device("joint robot l_knee");
+  ASSERT_GE(knee, 0);
+  emulator::FaultInjection f;
+  f.sdo_silent_device = knee;
+  const socketcan::NodeSetup setup;  // the default tries and timeout, as pactd uses them
+  const auto t0 = std::chrono::steady_clock::now();
+  const HilRun r = run_hil(0.1, f, -1, /*expect_start=*/false);
+  const double waited_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(r.report.ok);
+  char what[160];
+  std::snprintf(what, sizeof(what),
+                "(joint 14 of the robot): no answer to the SDO read of object 0x1018:3 "
+                "(protocol version) after %d tries of %.0f ms",
+                setup.attempts, setup.timeout_s * 1e3);
+  EXPECT_NE(r.report.error.find(what), std::string::npos) << r.report.error;
+  EXPECT_EQ(r.boards.syncs, 0u) << "refused before the first SYNC";
+  EXPECT_GE(waited_s, setup.attempts * setup.timeout_s) << "it waited for every try";
+  std::printf("refused after %.2f s: %s\n", waited_s, r.report.error.c_str());
 }
 
 }  // namespace

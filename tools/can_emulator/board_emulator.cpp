@@ -333,7 +333,7 @@ bool BoardEmulator::poll() {
         }
         case MessageKind::kSdoRequest: {
           const int i = m.board_of[bi][msg.node];
-          if (i < 0 || m.boards[i].silenced) break;
+          if (i < 0 || m.boards[i].silenced || i == m.faults.sdo_silent_device) break;
           Message r;
           r.kind = MessageKind::kSdoResponse;
           r.node = msg.node;

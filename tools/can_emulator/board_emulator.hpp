@@ -35,7 +35,8 @@ struct FaultInjection {
   // At start (SDO): this board reports another protocol version (0x1018:3) or PDO layout.
   int wrong_version_device = -1;
   int wrong_layout_device = -1;
-  double emcy_at_s = -1.0;  // the device raises this EMCY code and enters fault
+  int sdo_silent_device = -1;  // this board never answers an SDO (its PDOs run once started)
+  double emcy_at_s = -1.0;     // the device raises this EMCY code and enters fault
   int emcy_device = -1;
   std::uint16_t emcy_code = 0x4310;  // over-temperature
   double bus_off_at_s = -1.0;        // an error frame: bus-off on this bus ...

@@ -4,6 +4,7 @@
 // start anchors come from the experiment's scene, as the board emulator builds it.
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "firmware_app.hpp"
 #include "pact/socketcan/socketcan_backend.hpp"
@@ -78,7 +79,8 @@ std::unique_ptr<Target> make_socketcan_target(const daemon::RuntimeConfig& c, st
   cc.momentum_observer.enabled = c.standing_tasks;
   cc.base_orientation.enabled = c.standing_tasks;
   // What every joint board is told at start: the model's position limits and the torque
-  // limit the controller saturates at (the board's own limit is then a second line).
+  // limit the controller saturates at (the board's own limit is then a second line); the
+  // partner's boards, which run its position loops, also their gains (the experiment's).
   s.nodes.enabled = c.can.sdo_setup;
   for (int j = 0; j < kJoints && j < socketcan::kMaxAgentJoints; ++j) {
     const auto& l = model::pact_icub::kJointLimits[j];
@@ -88,6 +90,16 @@ std::unique_ptr<Target> make_socketcan_target(const daemon::RuntimeConfig& c, st
     b.position_max_rad = l.upper_rad;
     s.nodes.robot_joints[j] = b;
     b.torque_limit_Nm = l.effort_Nm;  // the partner is position-controlled by its own driver
+#ifdef PACT_HAVE_SIM
+    // The plant's boards' rule (sim_hal/src/joint_board.hpp): shoulders and elbows are arms.
+    const std::string name = model::pact_icub::kJointNames[j];
+    const bool arm =
+        name.find("shoulder") != std::string::npos || name.find("elbow") != std::string::npos;
+    b.position_kp_Nm_rad =
+        arm ? ex.plant.boards.arm_position_kp_Nm_rad : ex.plant.boards.position_kp_Nm_rad;
+    b.position_kd_Nm_s_rad =
+        arm ? ex.plant.boards.arm_position_kd_Nm_s_rad : ex.plant.boards.position_kd_Nm_s_rad;
+#endif
     s.nodes.partner_joints[j] = b;
   }
   if (!partner::parse_partner_mode(c.sim.partner.c_str(), pc.mode))

@@ -172,6 +172,12 @@ bool setup_nodes(SocketCanBus* buses, const BusMap& map, const NodeSetup& setup,
       write(kObjPositionLimit, 1, "position limit, min", sdo_from_rad(l.position_min_rad), 4);
       write(kObjPositionLimit, 2, "position limit, max", sdo_from_rad(l.position_max_rad), 4);
     }
+    if (l.position_kp_Nm_rad > 0.0) {
+      write(kObjPositionKp, 0, "position gain", sdo_from_f32(l.position_kp_Nm_rad), 4);
+    }
+    if (l.position_kd_Nm_s_rad > 0.0) {
+      write(kObjPositionKd, 0, "position damping", sdo_from_f32(l.position_kd_Nm_s_rad), 4);
+    }
     if (setup.rpdo_watchdog_syncs > 0) {
       write(kObjRpdoWatchdog, 0, "RPDO watchdog",
             static_cast<std::uint32_t>(setup.rpdo_watchdog_syncs), 1);

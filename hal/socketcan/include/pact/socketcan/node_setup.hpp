@@ -18,11 +18,15 @@ namespace pact::socketcan {
 
 inline constexpr int kMaxAgentJoints = 64;
 
-// What one joint board is told at start (0x2003, 0x607D, 0x2005).
+// What one joint board is told at start (0x2003, 0x607D, 0x2001, 0x2002; 0x2005 is per bus).
 struct JointBoardLimits {
   double torque_limit_Nm = 0.0;  // <= 0: not written
   double position_min_rad = 0.0;
   double position_max_rad = 0.0;  // min >= max: not written
+  // The board's position loop (cyclic synchronous position): <= 0: not written, the board
+  // keeps its own.
+  double position_kp_Nm_rad = 0.0;
+  double position_kd_Nm_s_rad = 0.0;
 };
 
 struct NodeSetup {

@@ -289,7 +289,6 @@ TEST(ControllerTickGuard, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
 // the feet and 40 N forward on the hands against the robot's weight) is far from what the
 // model predicts: the observer's estimate must grow from zero.
 TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) {
-  if (!pact::test::allocation_counting_available()) GTEST_SKIP() << "no counting under ASan";
   using pact::firmware::SitToStandState;
   pact::firmware::ControllerConfig with;
   with.momentum_observer.enabled = true;
@@ -344,7 +343,9 @@ TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) 
         80.0, ticks);
     allocations = counter.count();
   }
-  EXPECT_EQ(allocations, 0u);
+  if (pact::test::allocation_counting_available()) {  // not under ASan
+    EXPECT_EQ(allocations, 0u);
+  }
   ASSERT_EQ(k, static_cast<int>(before.size()));
   EXPECT_GT(standing_ticks, 1000) << "the run reached standing";
   EXPECT_EQ(same_before, k - standing_ticks) << "before standing, the same commands";

@@ -96,8 +96,8 @@ struct ControllerConfig {
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
   SensorLimits sensor_limits{};
   // For standing, both act only in the final state once its CoM move has ended (off by
-  // default: on the nominal run they make the robot stand; with 5 % mass error and noise on
-  // together it falls, see docs/simulation.md).
+  // default: on the nominal run they make the robot stand; with 5 % mass error, alone or with
+  // sensor noise, it falls, see docs/simulation.md).
   MomentumObserverConfig momentum_observer{};
   BaseOrientationTask base_orientation{};
 

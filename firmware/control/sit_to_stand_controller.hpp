@@ -317,12 +317,7 @@ class SitToStandController {
         {WrenchSite::kRightUpperLeg, FR::r_upper_leg_contact}};
     std::array<WorldWrench, hal::kNumWrenchSites> w;
     for (int i = 0; i < hal::kNumWrenchSites; ++i) {
-      const hal::WrenchSample& x = s.robot.wrench(sites[i].first);
-      const int f = static_cast<int>(sites[i].second);
-      const Eigen::Matrix3d& R = dR_.frame_rotation[f];
-      w[i].position_m = dR_.frame_position_m[f];
-      w[i].force_N = R * Eigen::Vector3d(x.wrench[0], x.wrench[1], x.wrench[2]);
-      w[i].moment_Nm = R * Eigen::Vector3d(x.wrench[3], x.wrench[4], x.wrench[5]);
+      w[i] = world_wrench(s.robot.wrench(sites[i].first), sites[i].second);
     }
     return measured_momentum_rate(w.data(), hal::kNumWrenchSites, dR_.com_position_m,
                                   ModelR::kTotalMass_kg, ModelR::kGravity_m_s2);
@@ -455,6 +450,18 @@ class SitToStandController {
            Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
   }
 
+  // The same wrench in world axes, its moment about the frame's origin, which it also gives.
+  WorldWrench world_wrench(const hal::WrenchSample& w,
+                           typename ModelR::FrameId frame) const noexcept {
+    const int f = static_cast<int>(frame);
+    const Eigen::Matrix3d& R = dR_.frame_rotation[f];
+    WorldWrench out;
+    out.position_m = dR_.frame_position_m[f];
+    out.force_N = R * Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
+    out.moment_Nm = R * Eigen::Vector3d(w.wrench[3], w.wrench[4], w.wrench[5]);
+    return out;
+  }
+
   void step_state_machine(const Sensors& s) noexcept {
     using FR = typename ModelR::FrameId;
     using hal::WrenchSite;
@@ -499,14 +506,10 @@ class SitToStandController {
         {hal::WrenchSite::kLeftHand, FR::l_hand_contact},
         {hal::WrenchSite::kRightHand, FR::r_hand_contact}};
     for (const auto& [site, frame] : hands) {
-      const hal::WrenchSample& w = s.robot.wrench(site);
-      const int i = static_cast<int>(frame);
+      const WorldWrench w = world_wrench(s.robot.wrench(site), frame);
       Vector6 world;
-      world.template head<3>() =
-          dR_.frame_rotation[i] * Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
-      world.template tail<3>() =
-          dR_.frame_rotation[i] * Eigen::Vector3d(w.wrench[3], w.wrench[4], w.wrench[5]);
-      f.noalias() += dR_.frame_jacobian[i].transpose() * world;
+      world << w.force_N, w.moment_Nm;
+      f.noalias() += dR_.frame_jacobian[static_cast<int>(frame)].transpose() * world;
     }
     return f;
   }

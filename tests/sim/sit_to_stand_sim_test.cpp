@@ -21,6 +21,14 @@ using pact::demo::RunOptions;
 using pact::demo::RunSummary;
 using pact::partner::PartnerMode;
 
+// A run of duration_s without per-tick records, from the experiment's defaults.
+RunOptions run_for(double duration_s) {
+  RunOptions o;
+  o.duration_s = duration_s;
+  o.keep_records = false;
+  return o;
+}
+
 void expect_balanced_seated(const RunSummary& r) {
   EXPECT_EQ(r.faults, 0u);
   ASSERT_FALSE(r.records.empty());
@@ -134,16 +142,12 @@ void expect_up_and_holding(const RunSummary& r) {
 }
 
 TEST(SitToStandSim, WithHelpTheCoMReachesTheLiftHeightAndStaysThere) {
-  RunOptions o;
-  o.duration_s = 14.0;
-  o.keep_records = false;
+  RunOptions o = run_for(14.0);
   expect_up_and_holding(pact::demo::run_sit_to_stand(o));
 }
 
 TEST(SitToStandSim, WithFivePercentMassErrorAndNoiseItReachesTheLiftHeightToo) {
-  RunOptions o;
-  o.duration_s = 14.0;
-  o.keep_records = false;
+  RunOptions o = run_for(14.0);
   o.experiment.robot_mass_error = 0.05;
   o.experiment.sensor_noise = true;
   expect_up_and_holding(pact::demo::run_sit_to_stand(o));
@@ -166,9 +170,7 @@ void expect_stood_up(const RunSummary& r) {
 // lift) the nominal run stands: 6.7 degrees of tilt at 20 s, CoM within 0.1 mm of its
 // reference. Without them the pelvis stays 20 degrees back (docs/simulation.md).
 TEST(SitToStandSim, WithTheStandingTasksItStandsUpWithinTwentySeconds) {
-  RunOptions o;
-  o.duration_s = 20.0;
-  o.keep_records = false;
+  RunOptions o = run_for(20.0);
   o.experiment.standing_tasks = true;
   expect_stood_up(pact::demo::run_sit_to_stand(o));
 }
@@ -177,16 +179,12 @@ TEST(SitToStandSim, WithTheStandingTasksItStandsUpWithinTwentySeconds) {
 // standing tasks, 5 % mass error and noise on together, the robot falls at 13.2 s. Disabled
 // rather than loosened.
 TEST(SitToStandSim, DISABLED_StandsUpWithHelpWithinTwentySeconds) {
-  RunOptions o;
-  o.duration_s = 20.0;
-  o.keep_records = false;
+  RunOptions o = run_for(20.0);
   expect_stood_up(pact::demo::run_sit_to_stand(o));
 }
 
 TEST(SitToStandSim, DISABLED_WithTheStandingTasksFivePercentMassErrorAndNoiseItStandsUpToo) {
-  RunOptions o;
-  o.duration_s = 20.0;
-  o.keep_records = false;
+  RunOptions o = run_for(20.0);
   o.experiment.standing_tasks = true;
   o.experiment.robot_mass_error = 0.05;
   o.experiment.sensor_noise = true;

@@ -1,6 +1,6 @@
 # The CAN backend. pact_canopen is the protocol as pure code (frames, typed messages, the bus
 # map and its load); no sockets, so it is fuzzed and tested anywhere.
-add_library(pact_canopen STATIC src/messages.cpp src/bus_map.cpp)
+add_library(pact_canopen STATIC src/messages.cpp src/bus_map.cpp src/calibration.cpp)
 target_include_directories(pact_canopen PUBLIC include)
 target_link_libraries(pact_canopen PRIVATE pact_warnings)
 

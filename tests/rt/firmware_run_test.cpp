@@ -92,5 +92,33 @@ TEST(FirmwareRun, AConfigFileWithABadKeyIsRefusedByName) {
   EXPECT_EQ(error.rfind("/nonexistent/pact.conf: cannot open", 0), 0u) << error;
 }
 
+// A bad calibration file stops pactd before any bus is opened, naming the file and the line
+// (so this runs without CAN).
+TEST(FirmwareRun, ABadCalibrationFileRefusesTheStartByName) {
+  const std::string base = "/tmp/pact-calib-" + std::to_string(::getpid());
+  std::FILE* f = std::fopen((base + ".can").c_str(), "w");
+  ASSERT_TRUE(f);
+  std::fputs("bus bus0 vcan0 1000000\njoint robot torso_pitch bus0 1\n", f);
+  std::fclose(f);
+  f = std::fopen((base + ".calib").c_str(), "w");
+  ASSERT_TRUE(f);
+  std::fputs("robot torso_pitch 0.01\nrobot r_knees 0.02\n", f);
+  std::fclose(f);
+  daemon::RuntimeConfig c;
+  c.backend = daemon::BackendKind::kSocketCan;
+  c.can.map_path = base + ".can";
+  c.can.calibration_path = base + ".calib";
+  c.realtime.lock_memory = false;
+  const RunReport r = run_firmware(c);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(
+      r.error.find("can.calibration: " + base + ".calib:2: joint 'r_knees' is not in the model"),
+      std::string::npos)
+      << r.error;
+  EXPECT_EQ(r.ticks, 0u);
+  std::remove((base + ".can").c_str());
+  std::remove((base + ".calib").c_str());
+}
+
 }  // namespace
 }  // namespace pact::daemon

@@ -54,6 +54,28 @@ TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
   EXPECT_TRUE(c.sim.lockstep);
 }
 
+TEST(RuntimeConfig, TheCanBackendsKeysAreRead) {
+  const char* text =
+      "backend = socketcan\n"
+      "can.map = /etc/pact/robot.can\n"
+      "can.calibration = /etc/pact/robot.calib\n"
+      "can.lost_after_ticks = 3\n"
+      "can.max_load = 0.6\n"
+      "can.lockstep = true\n"
+      "can.sdo_setup = false\n";
+  RuntimeConfig c;
+  ConfigError e;
+  ASSERT_TRUE(parse_runtime_config(text, "robot.conf", c, e)) << e.message;
+  EXPECT_EQ(c.backend, BackendKind::kSocketCan);
+  EXPECT_EQ(c.can.map_path, "/etc/pact/robot.can");
+  EXPECT_EQ(c.can.calibration_path, "/etc/pact/robot.calib");
+  EXPECT_EQ(c.can.lost_after_ticks, 3u);
+  EXPECT_DOUBLE_EQ(c.can.max_load, 0.6);
+  EXPECT_TRUE(c.can.lockstep);
+  EXPECT_FALSE(c.can.sdo_setup);
+  EXPECT_TRUE(RuntimeConfig{}.can.calibration_path.empty()) << "no offsets written by default";
+}
+
 struct BadCase {
   const char* text;
   int line;

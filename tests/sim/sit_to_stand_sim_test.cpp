@@ -146,6 +146,8 @@ TEST(SitToStandSim, WithHelpTheCoMReachesTheLiftHeightAndStaysThere) {
   expect_up_and_holding(pact::demo::run_sit_to_stand(o));
 }
 
+// With the scene's mass-error seed (7). It holds for 3 of 7 seeds; the lift falls in the other
+// 4 (docs/simulation.md, "How robust the lift is").
 TEST(SitToStandSim, WithFivePercentMassErrorAndNoiseItReachesTheLiftHeightToo) {
   RunOptions o = run_for(14.0);
   o.experiment.robot_mass_error = 0.05;

@@ -22,6 +22,14 @@ if(PACT_WITH_SIM AND NOT PACT_SANITIZE)
   add_dependencies(pactd_over_can_test pactd pact_can_emulator pact_can_tool)
   list(APPEND pact_vcan_tests pactd_over_can_test)
   set(pact_vcan_helpers pactd pact_can_emulator pact_can_tool)
+  # The whole sit-to-stand over vcan (label hil_long, not in tools/pact test: about 12 minutes
+  # in the VM). Run it with `ctest --test-dir build -L hil_long -V`.
+  add_executable(sit_to_stand_over_can_test sit_to_stand_over_can_test.cpp)
+  target_link_libraries(sit_to_stand_over_can_test PRIVATE pact_can_emulator_lib pact_log_reader
+    pact_model_pact_icub GTest::gtest_main pact_warnings)
+  target_compile_definitions(sit_to_stand_over_can_test PRIVATE
+    PACT_PACTD_EXE="$<TARGET_FILE:pactd>" PACT_EMULATOR_EXE="$<TARGET_FILE:pact_can_emulator>")
+  add_dependencies(sit_to_stand_over_can_test pactd pact_can_emulator)
 endif()
 list(TRANSFORM pact_vcan_tests PREPEND "$<TARGET_FILE:" OUTPUT_VARIABLE files)
 list(TRANSFORM files APPEND ">")
@@ -33,3 +41,10 @@ add_test(NAME vcan.socketcan_in_vm_or_native
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan_tests.sh --cache ${CMAKE_BINARY_DIR}/vm-cache
           ${helpers} ${files})
 set_tests_properties(vcan.socketcan_in_vm_or_native PROPERTIES LABELS vcan TIMEOUT 900)
+if(TARGET sit_to_stand_over_can_test)
+  add_test(NAME hil.sit_to_stand_over_vcan
+    COMMAND env PACT_VCAN_VM_TIMEOUT=3300 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan_tests.sh
+            --cache ${CMAKE_BINARY_DIR}/vm-cache --with $<TARGET_FILE:pactd>
+            --with $<TARGET_FILE:pact_can_emulator> $<TARGET_FILE:sit_to_stand_over_can_test>)
+  set_tests_properties(hil.sit_to_stand_over_vcan PROPERTIES LABELS hil_long TIMEOUT 3600)
+endif()

@@ -27,6 +27,7 @@
 #include "pact/hal/device_fault.hpp"
 #include "pact/sim/plant.hpp"
 #include "pact/sim/plant_config.hpp"
+#include "pact/socketcan/calibration.hpp"
 #include "pact/socketcan/node_setup.hpp"
 #include "pact_icub_algorithms.hpp"
 #include "sim_experiment.hpp"
@@ -38,7 +39,8 @@ struct HilRun {
   daemon::RunReport report;
   logs::Log log;
   emulator::EmulatorCounters boards;
-  std::vector<emulator::BoardObjects> objects;  // what each board was configured with
+  std::vector<emulator::BoardObjects> objects;            // what each board was configured with
+  Eigen::Vector3d plant_com_m = Eigen::Vector3d::Zero();  // the robot's true CoM at the end
   double wall_s = 0.0;
 };
 
@@ -68,8 +70,11 @@ int experiment_device(const std::string& prefix) {
   return device_index(emulator::experiment_bus_map(kPeriod_s, 0.7, "vcan", buses), prefix);
 }
 
+// encoder_offsets: a calibration file's text: the boards' encoders need it (the emulator's
+// --uncalibrated); master_calibrates: pactd's can.calibration is that file.
 HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double reset_at_s = -1,
-               bool expect_start = true) {
+               bool expect_start = true, const std::string& encoder_offsets = "",
+               bool master_calibrates = false) {
   HilRun out;
   const std::string dir = "/tmp/pact-hil-" + std::to_string(::getpid());
   const std::string map_path = dir + ".can.conf", log_path = dir + ".log", sock = dir + ".sock";
@@ -79,6 +84,7 @@ HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double
 
   socketcan::BusMap map;
   socketcan::BusMapError e;
+  std::string error;
   const socketcan::DeviceNames names{model::pact_icub::kJointNames.data(),
                                      model::pact_icub::kNumJoints};
   EXPECT_TRUE(socketcan::parse_bus_map(map_text, map_path, names, map, e)) << e.message;
@@ -86,8 +92,12 @@ HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double
   sim::Plant plant(ex.scene, ex.plant);
   emulator::EmulatorSettings es;
   es.rpdo_watchdog_syncs = 5;
+  const std::string calibration_path = dir + ".calibration";
+  std::ofstream(calibration_path) << encoder_offsets;
+  EXPECT_TRUE(socketcan::parse_calibration(encoder_offsets, calibration_path, names,
+                                           es.encoder_calibration_needed, error))
+      << error;
   emulator::BoardEmulator boards(map, plant, es, faults);
-  std::string error;
   EXPECT_TRUE(boards.open(error)) << error;
   std::atomic<bool> stop{false};
   std::thread board_thread([&] { boards.run(stop); });
@@ -120,6 +130,7 @@ HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double
   c.max_consecutive_overruns = 0;
   c.realtime.lock_memory = false;
   c.sim.partner = "passive";
+  if (master_calibrates) c.can.calibration_path = calibration_path;
   const auto t0 = std::chrono::steady_clock::now();
   out.report = daemon::run_firmware(c);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -128,6 +139,8 @@ HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double
   if (operator_thread.joinable()) operator_thread.join();
   out.boards = boards.counters();
   for (int i = 0; i < map.device_count; ++i) out.objects.push_back(boards.objects(i));
+  out.plant_com_m = plant.center_of_mass_m(sim::Agent::kRobot);
+  std::remove(calibration_path.c_str());
   if (!expect_start) {
     std::remove(map_path.c_str());
     std::remove(log_path.c_str());
@@ -207,6 +220,51 @@ TEST(Hil, SeatedBalancingOverCan) {
     }
   }
   EXPECT_EQ(r.report.device_faults.size(), 0u);
+}
+
+// Bench boards whose encoders are not zeroed: the master writes each one's calibration offset
+// (0x2004) from pactd's can.calibration at start, and the run is then the one of zeroed boards:
+// the firmware's CoM estimate against the plant's true CoM is the same. Without it the same
+// boards mislead the estimate by the offsets.
+TEST(Hil, CalibrationOffsetsAreWrittenAndTheEncodersReadTrue) {
+  const std::string offsets =
+      "# agent joint offset_rad\n"
+      "robot torso_pitch 0.10\n"
+      "robot r_knee -0.05\n"
+      "partner l_elbow 0.05\n";
+  const HilRun zeroed = run_hil(0.3, {});
+  const HilRun calibrated = run_hil(0.3, {}, -1, true, offsets, true);
+  const HilRun uncalibrated = run_hil(0.3, {}, -1, true, offsets, false);
+  EXPECT_EQ(calibrated.report.faults, 0u);
+  ASSERT_FALSE(zeroed.log.records.empty());
+  ASSERT_FALSE(calibrated.log.records.empty());
+  ASSERT_FALSE(uncalibrated.log.records.empty());
+  // The estimate's error against the plant's CoM, as a vector (a few mm even when zeroed:
+  // the seated base estimate's own).
+  auto estimate_error_m = [](const HilRun& r) -> Eigen::Vector3d {
+    const auto& com = r.log.records.back().com_m;
+    return Eigen::Vector3d(com[0], com[1], com[2]) - r.plant_com_m;
+  };
+  const double calibrated_m = (estimate_error_m(calibrated) - estimate_error_m(zeroed)).norm();
+  const double uncalibrated_m = (estimate_error_m(uncalibrated) - estimate_error_m(zeroed)).norm();
+  std::printf(
+      "CoM estimate error, against that of zeroed boards: %.3f mm calibrated, %.1f mm without\n",
+      calibrated_m * 1e3, uncalibrated_m * 1e3);
+  EXPECT_LT(calibrated_m, 2e-4);
+  EXPECT_GT(uncalibrated_m, 2e-3);
+
+  int buses = 0;
+  const std::string map_text = emulator::experiment_bus_map(kPeriod_s, 0.7, "vcan", buses);
+  const auto offset_of = [&](const HilRun& r, const char* device) {
+    const int i = device_index(map_text, device);
+    EXPECT_GE(i, 0) << device;
+    return i < 0 ? -1.0 : r.objects[static_cast<std::size_t>(i)].calibration_offset_rad;
+  };
+  EXPECT_NEAR(offset_of(calibrated, "joint robot torso_pitch"), 0.10, 1e-6);
+  EXPECT_NEAR(offset_of(calibrated, "joint robot r_knee"), -0.05, 1e-6);
+  EXPECT_NEAR(offset_of(calibrated, "joint partner l_elbow"), 0.05, 1e-6);
+  EXPECT_EQ(offset_of(calibrated, "joint robot l_knee"), 0.0) << "not listed: not written";
+  EXPECT_EQ(offset_of(uncalibrated, "joint robot torso_pitch"), 0.0);
 }
 
 TEST(Hil, ASilencedBoardIsTheSafeStateWithinThreeTicks) {

@@ -36,6 +36,12 @@ struct Board {
   bool status_changed = true;
   bool fault_cleared = false;
   BoardObjects objects;
+  double calibration_needed_rad = 0.0;  // EmulatorSettings::encoder_calibration_needed
+
+  // Reported angle minus true angle: zero once the master wrote the calibration needed.
+  double encoder_shift_rad() const {
+    return objects.calibration_offset_rad - calibration_needed_rad;
+  }
 };
 
 // A reply held back (fault injection: a late board), sent once `release_sync` is served.
@@ -123,6 +129,11 @@ struct BoardEmulator::Impl {
       Board b;
       b.spec = map.devices[i];
       b.objects.rpdo_watchdog_syncs = s.rpdo_watchdog_syncs;
+      if (b.spec.kind == DeviceKind::kJoint && b.spec.index >= 0 &&
+          b.spec.index < kMaxAgentJoints) {
+        b.calibration_needed_rad =
+            s.encoder_calibration_needed.of(b.spec.agent, b.spec.index).offset_rad;
+      }
       boards.push_back(b);
       board_of[b.spec.bus][b.spec.node] = i;
       has_devices[b.spec.bus] = true;
@@ -419,10 +430,11 @@ bool BoardEmulator::poll() {
           break;
         }
         case OperationMode::kCyclicSynchronousPosition: {
+          // Clamped in the joint angles the board reports, then moved to the true angle.
           const bool limited = o.position_min_rad < o.position_max_rad;
-          const double q = b.target;
-          c = {hal::JointMode::kPosition,
-               limited ? std::clamp(q, o.position_min_rad, o.position_max_rad) : q, 0.0};
+          const double q =
+              limited ? std::clamp(b.target, o.position_min_rad, o.position_max_rad) : b.target;
+          c = {hal::JointMode::kPosition, q - b.encoder_shift_rad(), 0.0};
           break;
         }
         case OperationMode::kDamping:
@@ -537,7 +549,7 @@ void BoardEmulator::answer(sim::Agent agent, int n) {
         if (b.spec.index >= n) break;
         const hal::JointSample& j = m.samples[b.spec.index];
         msg.kind = MessageKind::kJointState;
-        msg.value[0] = j.position_rad;
+        msg.value[0] = j.position_rad + b.encoder_shift_rad();
         msg.value[1] = clamp(j.velocity_rad_s, 32.7);
         msg.value[2] = clamp(j.torque_Nm, 327.0);
         reply(msg);

@@ -15,6 +15,7 @@
 
 #include "pact/sim/plant.hpp"
 #include "pact/socketcan/bus_map.hpp"
+#include "pact/socketcan/calibration.hpp"
 #include "pact/socketcan/messages.hpp"
 #include "pact/socketcan/socketcan_bus.hpp"
 
@@ -50,6 +51,9 @@ struct EmulatorSettings {
   int rpdo_watchdog_syncs = 5;  // SYNCs without an RPDO before quick stop
   int heartbeat_every_syncs = 100;
   int rcvbuf_bytes = 1 << 20;
+  // The calibration each joint board needs (0x2004): its encoder reads the true angle less this,
+  // plus the offset written to it. Bench boards are rarely zeroed; nothing listed: zeroed.
+  socketcan::JointCalibration encoder_calibration_needed;
 };
 
 struct EmulatorCounters {

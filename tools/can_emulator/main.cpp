@@ -5,8 +5,12 @@
 //   --silence DEVICE@T  --emcy DEVICE@T[:CODE]  --bus-off BUS@T[:FOR]  --corrupt N@T[:BUS]
 //   --delay US@T  --late DEVICE@T:SYNCS  --wrong-version DEVICE  --wrong-layout DEVICE
 //   (DEVICE: index in the map's device lines; BUS: index of its bus lines)
+// Bench boards: --uncalibrated FILE   the joint boards' encoders need the offsets of FILE (the
+//   format of pactd's can.calibration) and read off by them until the master writes them
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -43,7 +47,7 @@ bool parse_at(const std::string& v, double& a, double& at, double* extra) {
 
 int main(int argc, char** argv) {
   using namespace pact;
-  std::string map_path, prefix = "vcan";
+  std::string map_path, prefix = "vcan", uncalibrated_path;
   double period_s = 0.001, duration_s = 0.0;
   bool print_map = false;
   emulator::FaultInjection faults;
@@ -53,6 +57,8 @@ int main(int argc, char** argv) {
     double x = 0.0, at = 0.0, extra = -1.0;
     if (a == "--map") {
       map_path = value();
+    } else if (a == "--uncalibrated") {
+      uncalibrated_path = value();
     } else if (a == "--print-map") {
       print_map = true;
     } else if (a == "--prefix") {
@@ -110,9 +116,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "pact_can_emulator: %s\n", map_error.c_str());
     return 2;
   }
+  emulator::EmulatorSettings s;
+  if (!uncalibrated_path.empty() &&
+      !socketcan::load_calibration(uncalibrated_path, names, s.encoder_calibration_needed,
+                                   map_error)) {
+    std::fprintf(stderr, "pact_can_emulator: --uncalibrated: %s\n", map_error.c_str());
+    return 2;
+  }
   demo::SimExperiment e = demo::make_sim_experiment({});
   sim::Plant plant(e.scene, e.plant);
-  emulator::EmulatorSettings s;
   s.period_s = period_s;
   s.plant_step_s = e.plant.period_s;
   emulator::BoardEmulator boards(map, plant, s, faults);
@@ -138,5 +150,14 @@ int main(int argc, char** argv) {
       static_cast<unsigned long long>(c.frames_corrupted),
       static_cast<unsigned long long>(c.watchdog_quick_stops),
       static_cast<unsigned long long>(c.malformed_received), boards.plant_time_s());
+  // The plant's truth, which no firmware sees: how the robot ends (for the sit-to-stand over CAN).
+  const sim::ContactSummary robot = plant.contacts(sim::Agent::kRobot);
+  const Eigen::Isometry3d base = plant.base_pose(sim::Agent::kRobot);
+  std::printf(
+      "pact_can_emulator: robot at the end: base tilt %.2f deg, CoM z %.4f m, ground contacts "
+      "%d (on the feet %d), chair contacts %d\n",
+      std::acos(std::clamp(base.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI,
+      plant.center_of_mass_m(sim::Agent::kRobot).z(), robot.ground_contacts,
+      robot.ground_contacts_feet, robot.chair_contacts);
   return 0;
 }

@@ -58,10 +58,14 @@ bool write_csv(const RunSummary& run, const std::string& path) {
 }
 
 void print_summary(const RunOptions& o, const RunSummary& r, const std::string& out_dir) {
-  std::printf("sit-to-stand, %s controller, %s partner, %.1f s simulated%s%s\n",
+  std::printf("sit-to-stand, %s controller, %s partner, %.1f s simulated%s",
               to_string(o.experiment.mode), partner::to_string(o.experiment.partner), o.duration_s,
-              o.experiment.sensor_noise ? ", sensor noise" : "",
-              o.experiment.robot_mass_error > 0.0 ? ", model mass error" : "");
+              o.experiment.sensor_noise ? ", sensor noise" : "");
+  if (o.experiment.robot_mass_error > 0.0) {
+    std::printf(", model mass error %.0f %% (seed %u)", o.experiment.robot_mass_error * 100.0,
+                o.experiment.robot_mass_error_seed);
+  }
+  std::printf("\n");
   std::printf("  states reached:");
   for (const StateEntry& e : r.states) std::printf("  %d at %.3f s", e.state, e.time_s);
   std::printf("\n  %s", r.stood_up ? "stood up"

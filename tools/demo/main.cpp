@@ -1,6 +1,6 @@
 // pact_demo: the two-robot sit-to-stand in simulation (see tools/pact demo).
 //   pact_demo [--out DIR] [--mode partner_aware|cancel|robot_only]
-//             [--partner helping|passive|opposing] [--duration S] [--mass-error F]
+//             [--partner helping|passive|opposing] [--duration S] [--mass-error F] [--mass-seed N]
 //             [--noise] [--delay] [--no-bar] [--standing-tasks]
 //             [--compare]
 #include <cstdio>
@@ -16,7 +16,8 @@ int usage(const char* why) {
   std::fprintf(why ? stderr : stdout,
                "%s%susage: pact_demo [--out DIR] [--mode partner_aware|cancel|"
                "robot_only] [--partner helping|passive|opposing] [--duration S] "
-               "[--mass-error F] [--noise] [--delay] [--no-bar] [--standing-tasks] [--compare]\n",
+               "[--mass-error F] [--mass-seed N] [--noise] [--delay] [--no-bar] [--standing-tasks] "
+               "[--compare]\n",
                why ? "pact_demo: " : "", why ? (std::string(why) + "\n").c_str() : "");
   return why ? 2 : 0;
 }
@@ -56,6 +57,12 @@ int main(int argc, char** argv) {
           o.experiment.robot_mass_error > 0.5) {
         return usage("bad --mass-error (a fraction, 0 to 0.5)");
       }
+    } else if (a == "--mass-seed") {
+      const char* v = value();
+      char* end = nullptr;
+      const unsigned long seed = v ? std::strtoul(v, &end, 10) : 0;
+      if (!v || *end != '\0' || *v == '-' || seed > 0xffffffffUL) return usage("bad --mass-seed");
+      o.experiment.robot_mass_error_seed = static_cast<unsigned>(seed);
     } else if (a == "--noise") {
       o.experiment.sensor_noise = true;
     } else if (a == "--delay") {

@@ -13,6 +13,7 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
   using Model = model::pact_icub::Model;
   sim::SceneOptions so;
   so.robot_mass_error = o.robot_mass_error;
+  so.robot_mass_error_seed = o.robot_mass_error_seed;
   so.bar = o.bar;
   SimExperiment e{
       sim::make_sit_to_stand_scene(sim::describe_agent<Model>(), sim::describe_agent<Model>(), so),

@@ -14,7 +14,8 @@ namespace pact::demo {
 struct ExperimentOptions {
   firmware::ControlMode mode = firmware::ControlMode::kPartnerAware;
   partner::PartnerMode partner = partner::PartnerMode::kHelping;
-  double robot_mass_error = 0.0;  // the plant's links differ from the controller's model
+  double robot_mass_error = 0.0;       // the plant's links differ from the controller's model
+  unsigned robot_mass_error_seed = 7;  // which links are the heavier (sit_to_stand_scene.hpp)
   bool sensor_noise = false;
   bool one_tick_delay = false;
   bool bar = true;

@@ -125,6 +125,8 @@ std::string apply(std::string_view key, std::string_view v, RuntimeConfig& c) {
     if (!parse_bool(v, c.sim.lockstep)) return "expected true or false";
   } else if (key == "can.map") {
     c.can.map_path = std::string(v);
+  } else if (key == "can.calibration") {
+    c.can.calibration_path = std::string(v);
   } else if (key == "can.lost_after_ticks") {
     if (!parse_int(v, 1, 1000, n)) return "expected an integer 1..1000";
     c.can.lost_after_ticks = static_cast<std::uint32_t>(n);
@@ -199,7 +201,8 @@ const char* runtime_config_keys() {
          "  can.lost_after_ticks = 2           ticks without a device's PDO before it is lost\n"
          "  can.max_load = 0.70                refuse a bus map above this load on any bus\n"
          "  can.lockstep = false               time from the boards' answers (slow emulators)\n"
-         "  can.sdo_setup = true               check and configure every node by SDO at start\n";
+         "  can.sdo_setup = true               check and configure every node by SDO at start\n"
+         "  can.calibration =                  joint encoder offsets, written by SDO at start\n";
 }
 
 }  // namespace pact::daemon

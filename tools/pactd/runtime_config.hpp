@@ -33,6 +33,7 @@ struct CanBackendConfig {
   double max_load = 0.70;              // refuse a map that loads any bus beyond this
   bool lockstep = false;               // the boards own time (an emulator slower than real time)
   bool sdo_setup = true;               // check and configure every node by SDO at start
+  std::string calibration_path;        // joint encoder offsets written at start (empty: none)
 };
 
 struct RuntimeConfig {

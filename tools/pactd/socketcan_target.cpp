@@ -7,6 +7,7 @@
 #include <string>
 
 #include "firmware_app.hpp"
+#include "pact/socketcan/calibration.hpp"
 #include "pact/socketcan/socketcan_backend.hpp"
 #include "partner_companion.hpp"
 #include "target.hpp"
@@ -59,6 +60,12 @@ std::unique_ptr<Target> make_socketcan_target(const daemon::RuntimeConfig& c, st
     error = "can.map: " + error;
     return nullptr;
   }
+  socketcan::JointCalibration calibration;  // nothing listed: no offset written
+  if (!c.can.calibration_path.empty() &&
+      !socketcan::load_calibration(c.can.calibration_path, names, calibration, error)) {
+    error = "can.calibration: " + error;
+    return nullptr;
+  }
   if (!socketcan::check_bus_load(map, c.period_s, c.can.max_load, error)) {
     error = c.can.map_path + ": " + error;
     return nullptr;
@@ -88,7 +95,13 @@ std::unique_ptr<Target> make_socketcan_target(const daemon::RuntimeConfig& c, st
     b.torque_limit_Nm = std::min(cc.torque_limit_Nm, l.effort_Nm);
     b.position_min_rad = l.lower_rad;
     b.position_max_rad = l.upper_rad;
+    auto calibrate = [&](socketcan::AgentId agent) {
+      b.write_calibration = calibration.of(agent, j).listed;
+      b.calibration_offset_rad = calibration.of(agent, j).offset_rad;
+    };
+    calibrate(socketcan::AgentId::kRobot);
     s.nodes.robot_joints[j] = b;
+    calibrate(socketcan::AgentId::kPartner);
     b.torque_limit_Nm = l.effort_Nm;  // the partner is position-controlled by its own driver
 #ifdef PACT_HAVE_SIM
     // The plant's boards' rule (sim_hal/src/joint_board.hpp): shoulders and elbows are arms.

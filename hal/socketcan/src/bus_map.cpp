@@ -6,9 +6,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "text_fields.hpp"
+
 namespace pact::socketcan {
 
 namespace {
+
+using detail::split;
+using detail::trim;
 
 // The cyclic frames a device puts on its bus per tick (docs/can-protocol.md).
 double frames_per_tick(DeviceKind k) {
@@ -22,25 +27,6 @@ double frames_per_tick(DeviceKind k) {
     default:
       return 0.0;
   }
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  return s;
-}
-
-// Splits on blanks into at most 6 words.
-int split(std::string_view line, std::string_view (&w)[6]) {
-  int n = 0;
-  while (!line.empty() && n < 6) {
-    const std::size_t end = line.find_first_of(" \t");
-    w[n++] = line.substr(0, end);
-    line = end == std::string_view::npos ? std::string_view{} : trim(line.substr(end));
-  }
-  return line.empty() ? n : 7;  // 7: too many words
 }
 
 bool parse_uint(std::string_view v, long lo, long hi, long& out) {
@@ -70,7 +56,7 @@ bool parse_bus_map(std::string_view text, std::string_view file_name, const Devi
   map = BusMap{};
   int line_no = 0;
   std::array<std::array<bool, 128>, kMaxBuses> used{};
-  std::array<std::array<bool, 64>, 2> joint_seen{};
+  std::array<std::array<bool, kMaxAgentJoints>, 2> joint_seen{};
   std::array<std::array<bool, 6>, 2> site_seen{};
   std::array<bool, 2> imu_seen{};
   while (!text.empty()) {

@@ -178,6 +178,10 @@ bool setup_nodes(SocketCanBus* buses, const BusMap& map, const NodeSetup& setup,
     if (l.position_kd_Nm_s_rad > 0.0) {
       write(kObjPositionKd, 0, "position damping", sdo_from_f32(l.position_kd_Nm_s_rad), 4);
     }
+    if (l.write_calibration) {
+      write(kObjCalibrationOffset, 0, "calibration offset", sdo_from_rad(l.calibration_offset_rad),
+            4);
+    }
     if (setup.rpdo_watchdog_syncs > 0) {
       write(kObjRpdoWatchdog, 0, "RPDO watchdog",
             static_cast<std::uint32_t>(setup.rpdo_watchdog_syncs), 1);

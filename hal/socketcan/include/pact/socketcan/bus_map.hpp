@@ -15,6 +15,7 @@ namespace pact::socketcan {
 
 inline constexpr int kMaxBuses = 32;
 inline constexpr int kMaxDevices = 128;  // both agents' joints, wrench sites and IMUs
+inline constexpr int kMaxAgentJoints = 64;
 
 enum class AgentId : std::uint8_t { kRobot, kPartner };
 

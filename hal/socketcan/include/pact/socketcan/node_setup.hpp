@@ -16,9 +16,8 @@
 
 namespace pact::socketcan {
 
-inline constexpr int kMaxAgentJoints = 64;
-
-// What one joint board is told at start (0x2003, 0x607D, 0x2001, 0x2002; 0x2005 is per bus).
+// What one joint board is told at start (0x2003, 0x607D, 0x2001, 0x2002, 0x2004; 0x2005 is per
+// bus).
 struct JointBoardLimits {
   double torque_limit_Nm = 0.0;  // <= 0: not written
   double position_min_rad = 0.0;
@@ -27,6 +26,9 @@ struct JointBoardLimits {
   // keeps its own.
   double position_kp_Nm_rad = 0.0;
   double position_kd_Nm_s_rad = 0.0;
+  // The encoder's calibration offset (0x2004, calibration.hpp): written only if given.
+  bool write_calibration = false;
+  double calibration_offset_rad = 0.0;
 };
 
 struct NodeSetup {

@@ -6,8 +6,9 @@
 // operator's reset), corrupt frames (counted, ignored; a node whose every frame is corrupt is
 // lost), an EMCY (safe state, the device's fault by the code's class, until reset), a board
 // late beyond the lost threshold (lost, safe state), and a start refused for a board with
-// another protocol version or PDO layout, or one that never answers an SDO. The wall-clock rate
-// the VM sustained is printed.
+// another protocol version or PDO layout, or one that never answers an SDO, and boards whose
+// encoders need the calibration offsets the master writes at start. The wall-clock rate the VM
+// sustained is printed.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

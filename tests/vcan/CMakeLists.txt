@@ -37,9 +37,11 @@ set(helpers "")
 foreach(h IN LISTS pact_vcan_helpers)
   list(APPEND helpers --with "$<TARGET_FILE:${h}>")
 endforeach()
+# The VM's own deadline below ctest's, so that a slow VM says so: the whole set took 474 s on
+# this 2-core machine.
 add_test(NAME vcan.socketcan_in_vm_or_native
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan_tests.sh --cache ${CMAKE_BINARY_DIR}/vm-cache
-          ${helpers} ${files})
+  COMMAND env PACT_VCAN_VM_TIMEOUT=840 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan_tests.sh
+          --cache ${CMAKE_BINARY_DIR}/vm-cache ${helpers} ${files})
 set_tests_properties(vcan.socketcan_in_vm_or_native PROPERTIES LABELS vcan TIMEOUT 900)
 if(TARGET sit_to_stand_over_can_test)
   add_test(NAME hil.sit_to_stand_over_vcan

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "text_fields.hpp"
 
@@ -13,7 +11,6 @@ namespace pact::socketcan {
 namespace {
 
 using detail::split;
-using detail::trim;
 
 // The cyclic frames a device puts on its bus per tick (docs/can-protocol.md).
 double frames_per_tick(DeviceKind k) {
@@ -59,14 +56,8 @@ bool parse_bus_map(std::string_view text, std::string_view file_name, const Devi
   std::array<std::array<bool, kMaxAgentJoints>, 2> joint_seen{};
   std::array<std::array<bool, 6>, 2> site_seen{};
   std::array<bool, 2> imu_seen{};
-  while (!text.empty()) {
-    const std::size_t eol = text.find('\n');
-    std::string_view line = text.substr(0, eol);
-    text = eol == std::string_view::npos ? std::string_view{} : text.substr(eol + 1);
-    ++line_no;
-    if (const std::size_t h = line.find('#'); h != std::string_view::npos) line = line.substr(0, h);
-    line = trim(line);
-    if (line.empty()) continue;
+  std::string_view line;
+  while (detail::next_content_line(text, line_no, line)) {
     const std::string at = std::string(file_name) + ":" + std::to_string(line_no) + ": ";
     auto fail = [&](const std::string& what) {
       error = {line_no, at + what};
@@ -165,15 +156,13 @@ bool parse_bus_map(std::string_view text, std::string_view file_name, const Devi
 
 bool load_bus_map(const std::string& path, const DeviceNames& names, BusMap& map,
                   std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
+  std::string text;
+  if (!detail::read_text_file(path, text)) {
     error = path + ": cannot open the bus map";
     return false;
   }
-  std::stringstream text;
-  text << in.rdbuf();
   BusMapError e;
-  if (!parse_bus_map(text.str(), path, names, map, e)) {
+  if (!parse_bus_map(text, path, names, map, e)) {
     error = e.message;
     return false;
   }

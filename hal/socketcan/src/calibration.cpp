@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "text_fields.hpp"
 
@@ -14,14 +12,8 @@ bool parse_calibration(std::string_view text, std::string_view file_name, const 
   JointCalibration table;
   std::array<std::array<int, kMaxAgentJoints>, 2> listed_at{};  // line of each joint's entry
   int line_no = 0;
-  while (!text.empty()) {
-    const std::size_t eol = text.find('\n');
-    std::string_view line = text.substr(0, eol);
-    text = eol == std::string_view::npos ? std::string_view{} : text.substr(eol + 1);
-    ++line_no;
-    if (const std::size_t h = line.find('#'); h != std::string_view::npos) line = line.substr(0, h);
-    line = detail::trim(line);
-    if (line.empty()) continue;
+  std::string_view line;
+  while (detail::next_content_line(text, line_no, line)) {
     auto fail = [&](const std::string& what) {
       error = std::string(file_name) + ":" + std::to_string(line_no) + ": " + what;
       return false;
@@ -65,14 +57,12 @@ bool parse_calibration(std::string_view text, std::string_view file_name, const 
 
 bool load_calibration(const std::string& path, const DeviceNames& names, JointCalibration& out,
                       std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
+  std::string text;
+  if (!detail::read_text_file(path, text)) {
     error = path + ": cannot open the calibration file";
     return false;
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_calibration(text.str(), path, names, out, error);
+  return parse_calibration(text, path, names, out, error);
 }
 
 }  // namespace pact::socketcan

@@ -1,6 +1,9 @@
 // Line splitting shared by the text formats of this backend (the bus map, the calibration).
 #pragma once
 
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <string_view>
 
 namespace pact::socketcan::detail {
@@ -22,6 +25,31 @@ inline int split(std::string_view line, std::string_view (&w)[6]) {
     line = end == std::string_view::npos ? std::string_view{} : trim(line.substr(end));
   }
   return line.empty() ? n : 7;
+}
+
+// The next line of `text` with content, its `#` comment and surrounding blanks cut; `line_no`
+// counts every line taken, blank ones too. False once `text` is used up.
+inline bool next_content_line(std::string_view& text, int& line_no, std::string_view& line) {
+  while (!text.empty()) {
+    const std::size_t eol = text.find('\n');
+    line = text.substr(0, eol);
+    text = eol == std::string_view::npos ? std::string_view{} : text.substr(eol + 1);
+    ++line_no;
+    if (const std::size_t h = line.find('#'); h != std::string_view::npos) line = line.substr(0, h);
+    line = trim(line);
+    if (!line.empty()) return true;
+  }
+  return false;
+}
+
+// The whole file at `path`; false if it cannot be opened.
+inline bool read_text_file(const std::string& path, std::string& text) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::stringstream s;
+  s << in.rdbuf();
+  text = s.str();
+  return true;
 }
 
 }  // namespace pact::socketcan::detail

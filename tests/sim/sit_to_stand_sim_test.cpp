@@ -1,6 +1,7 @@
 // The firmware's controller on the simulated plant, through the HAL, in lockstep. What holds
-// today: seated balancing with the bar held (also with model and sensor errors), the helping
-// partner's pull detected at the right time, the robot leaving the seat, reaching state 4,
+// today: seated balancing with the bar held (also with model and sensor errors), state 1
+// ending after 3 s while the partner pulls (on a noisy sample, not on the mean pull, see
+// below), the robot leaving the seat, reaching state 4,
 // raising its CoM to the lift's height and staying up; with the standing tasks, the full
 // stand-up of the nominal run. With the defaults the pelvis stays 20 degrees back, and with the
 // standing tasks under mass error and noise the robot falls (docs/simulation.md): those
@@ -62,6 +63,15 @@ TEST(SimExperiment, ARobotModelWithoutAPostureJointIsRefusedByName) {
   }
 }
 
+// The plant's solver accuracy is an experiment option (the robustness table varies it).
+TEST(SimExperiment, ThePlantSolverIterationsOptionReachesThePlant) {
+  const pact::demo::SimExperiment defaults = pact::demo::make_sim_experiment({});
+  EXPECT_EQ(defaults.plant.solver_iterations, pact::sim::PlantConfig{}.solver_iterations);
+  pact::demo::ExperimentOptions o;
+  o.plant_solver_iterations = 100;
+  EXPECT_EQ(pact::demo::make_sim_experiment(o).plant.solver_iterations, 100);
+}
+
 TEST(SitToStandSim, BalancesSeatedWithThePartnerHoldingTheBar) {
   RunOptions o;
   o.experiment.partner = PartnerMode::kPassive;
@@ -78,7 +88,10 @@ TEST(SitToStandSim, BalancesSeatedWithFivePercentMassErrorAndSensorNoise) {
   expect_balanced_seated(pact::demo::run_sit_to_stand(o));
 }
 
-// The pull ramps from 2 s to 4 s; state 1 may end only after 3 s, once both hands feel 10 N.
+// The pull ramps from 2 s to 4 s; state 1 may end only after 3 s, on a tick where both hands'
+// samples exceed 10 N. The plant's force noise (about 20 N from tick to tick at 40 solver
+// iterations) gives such a tick at 3.13 s while the hands' mean pull is 0.6 and 2.5 N: the
+// disabled test below asks for the transition on the pull itself.
 TEST(SitToStandSim, TheHelpingPullStartsTheCoMMoveAfterThreeSeconds) {
   RunOptions o;
   o.duration_s = 4.0;
@@ -88,6 +101,20 @@ TEST(SitToStandSim, TheHelpingPullStartsTheCoMMoveAfterThreeSeconds) {
   EXPECT_GT(r.states[1].time_s, 3.0);
   EXPECT_LT(r.states[1].time_s, 4.0);
   EXPECT_GT(r.peak_hand_force_N, 10.0);
+}
+
+// Not yet: the partner's pull, averaged over the 50 ms before state 2, stays far below the
+// threshold the state machine compares single samples with (0.6 and 2.5 N against 10 N).
+// Filtering the state machine's forces (50 ms) delays state 2 to 9.8-10.9 s, after the
+// partner has yielded; with the threshold lowered to 2.5 N it comes at 3.5 s and the robot
+// falls in the lift (docs/simulation.md, "What the run rests on").
+TEST(SitToStandSim, DISABLED_StateOneEndsOnThePartnersPullNotOnSensorNoise) {
+  RunOptions o;
+  o.duration_s = 4.0;
+  const RunSummary r = pact::demo::run_sit_to_stand(o);
+  ASSERT_GE(r.states.size(), 2u);
+  for (int h = 0; h < 2; ++h)
+    EXPECT_GT(r.pull_before_lean_N[h], 0.8 * r.hand_pull_threshold_N) << "hand " << h;
 }
 
 TEST(SitToStandSim, WithHelpTheFeetTakeTheWeightAndStateThreeStarts) {

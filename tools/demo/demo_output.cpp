@@ -61,6 +61,8 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
   std::printf("sit-to-stand, %s controller, %s partner, %.1f s simulated%s",
               to_string(o.experiment.mode), partner::to_string(o.experiment.partner), o.duration_s,
               o.experiment.sensor_noise ? ", sensor noise" : "");
+  if (o.experiment.plant_solver_iterations > 0)
+    std::printf(", plant solver %d iterations", o.experiment.plant_solver_iterations);
   if (o.experiment.robot_mass_error > 0.0) {
     std::printf(", model mass error %.0f %% (seed %u)", o.experiment.robot_mass_error * 100.0,
                 o.experiment.robot_mass_error_seed);
@@ -68,6 +70,12 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
   std::printf("\n");
   std::printf("  states reached:");
   for (const StateEntry& e : r.states) std::printf("  %d at %.3f s", e.state, e.time_s);
+  if (r.states.size() > 1) {
+    std::printf(
+        "\n  the hands' pull in the 50 ms before state 2: left %.1f N, right %.1f N (the "
+        "threshold, %.1f N, is on single samples)",
+        r.pull_before_lean_N[0], r.pull_before_lean_N[1], r.hand_pull_threshold_N);
+  }
   std::printf("\n  %s", r.stood_up ? "stood up"
                         : r.at_lift_height
                             ? "did NOT stand up: up at the lift height, but not upright "

@@ -1,8 +1,8 @@
 // pact_demo: the two-robot sit-to-stand in simulation (see tools/pact demo).
 //   pact_demo [--out DIR] [--mode partner_aware|cancel|robot_only]
 //             [--partner helping|passive|opposing] [--duration S] [--mass-error F] [--mass-seed N]
-//             [--noise] [--delay] [--no-bar] [--standing-tasks]
-//             [--compare]
+//             [--noise] [--delay] [--no-bar] [--standing-tasks] [--solver-iterations N]
+//             [--compare | --robustness]
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -17,7 +17,7 @@ int usage(const char* why) {
                "%s%susage: pact_demo [--out DIR] [--mode partner_aware|cancel|"
                "robot_only] [--partner helping|passive|opposing] [--duration S] "
                "[--mass-error F] [--mass-seed N] [--noise] [--delay] [--no-bar] [--standing-tasks] "
-               "[--compare]\n",
+               "[--solver-iterations N] [--compare | --robustness]\n",
                why ? "pact_demo: " : "", why ? (std::string(why) + "\n").c_str() : "");
   return why ? 2 : 0;
 }
@@ -27,7 +27,7 @@ int usage(const char* why) {
 int main(int argc, char** argv) {
   pact::demo::RunOptions o;
   std::string out = "demo-output";
-  bool compare = false;
+  bool compare = false, robustness = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -63,6 +63,13 @@ int main(int argc, char** argv) {
       const unsigned long seed = v ? std::strtoul(v, &end, 10) : 0;
       if (!v || *end != '\0' || *v == '-' || seed > 0xffffffffUL) return usage("bad --mass-seed");
       o.experiment.robot_mass_error_seed = static_cast<unsigned>(seed);
+    } else if (a == "--solver-iterations") {
+      const char* v = value();
+      char* end = nullptr;
+      const long n = v ? std::strtol(v, &end, 10) : 0;
+      if (!v || *end != '\0' || n < 1 || n > 10000)
+        return usage("bad --solver-iterations (1 to 10000)");
+      o.experiment.plant_solver_iterations = static_cast<int>(n);
     } else if (a == "--noise") {
       o.experiment.sensor_noise = true;
     } else if (a == "--delay") {
@@ -73,9 +80,14 @@ int main(int argc, char** argv) {
       o.experiment.bar = false;
     } else if (a == "--compare") {
       compare = true;
+    } else if (a == "--robustness") {
+      robustness = true;
     } else {
       return usage(("unknown argument " + a).c_str());
     }
   }
-  return compare ? pact::demo::run_comparison(o) : pact::demo::run_demo(o, out);
+  if (compare && robustness) return usage("--compare and --robustness are two different tables");
+  if (compare) return pact::demo::run_comparison(o);
+  if (robustness) return pact::demo::run_robustness(o);
+  return pact::demo::run_demo(o, out);
 }

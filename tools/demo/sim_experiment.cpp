@@ -22,6 +22,7 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
       {}};
   e.plant.noise.enabled = o.sensor_noise;
   e.plant.one_tick_delay = o.one_tick_delay;
+  if (o.plant_solver_iterations > 0) e.plant.solver_iterations = o.plant_solver_iterations;
   e.controller.mode = o.mode;
   e.controller.bar_held = o.bar;
   e.controller.momentum_observer.enabled = o.standing_tasks;

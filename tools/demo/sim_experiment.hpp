@@ -21,6 +21,9 @@ struct ExperimentOptions {
   bool bar = true;
   // The controller's standing tasks (momentum observer and base orientation) after the lift.
   bool standing_tasks = false;
+  // The plant's QuickStep iterations per substep (0: PlantConfig's default). More iterations
+  // solve the contact and weld forces more exactly: the run should not depend on it.
+  int plant_solver_iterations = 0;
 };
 
 struct SimExperiment {

@@ -52,6 +52,23 @@ double tilt_of(const Eigen::Isometry3d& T) {
   return std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0));
 }
 
+// Each hand's measured world-x force averaged over the window_s before record k.
+std::array<double, 2> mean_hand_force_before(const std::vector<TickRecord>& rec, std::size_t k,
+                                             double window_s) {
+  std::array<double, 2> sum{};
+  int n = 0;
+  for (std::size_t i = k; i-- > 0 && rec[i].time_s > rec[k].time_s - window_s - 1e-9;) {
+    sum[0] += rec[i].hand_force_x_N[0];
+    sum[1] += rec[i].hand_force_x_N[1];
+    ++n;
+  }
+  if (n > 0) {
+    sum[0] /= n;
+    sum[1] /= n;
+  }
+  return sum;
+}
+
 void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRecord>& rec) {
   const double dt = 1e-3;
   int last_state = 0;
@@ -64,6 +81,7 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
     if (t.state != last_state) {
       r.states.push_back({t.state, t.time_s});
       last_state = t.state;
+      if (t.state == 2) r.pull_before_lean_N = mean_hand_force_before(rec, k, 0.05);
     }
     if (t.state >= 1 && t.state <= 4) {
       double e2 = 0.0;
@@ -152,6 +170,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   const bool ready = controller->init(*sensors);
 
   RunSummary summary;
+  summary.hand_pull_threshold_N = cc.sit_to_stand.hand_pull_threshold_N;
   std::vector<TickRecord> records;
   const auto ticks = static_cast<std::int64_t>(std::llround(o.duration_s / pc.period_s));
   records.reserve(static_cast<std::size_t>(ticks));

@@ -1,0 +1,85 @@
+// `pact_demo --robustness`: the helping, partner-aware sit-to-stand over the imperfections a
+// user's robot and simulator bring, so that a change to the controller is judged on all of
+// them at once rather than on the nominal run.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "demo_output.hpp"
+
+namespace pact::demo {
+
+namespace {
+
+struct RobustnessCase {
+  std::string name;
+  double mass_error;
+  unsigned mass_seed;
+  bool noise;
+  int solver_iterations;  // 0: the plant's default
+};
+
+void print_case(const RobustnessCase& c, bool tasks, const RunSummary& r) {
+  const char* stood = r.stood_up ? "yes" : r.at_lift_height ? "lift" : "no";
+  char fell[16] = "-";
+  if (r.first_fault_s >= 0.0) std::snprintf(fell, sizeof fell, "%.2f", r.first_fault_s);
+  double lean_s = -1.0;
+  for (const StateEntry& e : r.states) {
+    if (e.state == 2) lean_s = e.time_s;
+  }
+  std::printf("%-24s %-5s %-5s %8s %8.1f %9.1f %-5s %7.2f %6.1f %6.1f\n", c.name.c_str(),
+              tasks ? "on" : "off", stood, fell, r.final_base_tilt_rad * 180.0 / M_PI,
+              1e3 * (r.final_com_height_m - r.final_com_height_ref_m),
+              r.final_feet_only ? "yes" : "no", lean_s, r.pull_before_lean_N[0],
+              r.pull_before_lean_N[1]);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_robustness(const RunOptions& base) {
+  std::vector<RobustnessCase> cases = {{"nominal", 0.0, 7, false, 0},
+                                       {"sensor noise", 0.0, 7, true, 0}};
+  for (unsigned seed = 1; seed <= 7; ++seed) {
+    cases.push_back({"mass 5 % seed " + std::to_string(seed), 0.05, seed, false, 0});
+  }
+  cases.push_back({"mass 5 % seed 7 + noise", 0.05, 7, true, 0});
+  cases.push_back({"solver 100 iterations", 0.0, 7, false, 100});
+
+  std::printf("%-24s %-5s %-5s %8s %8s %9s %-5s %7s %13s\n", "case", "tasks", "stood", "fault_at",
+              "tilt", "CoM_err", "feet", "state2", "pull_L/R");
+  std::printf("%-24s %-5s %-5s %8s %8s %9s %-5s %7s %13s\n", "", "", "", "s", "deg", "mm", "only",
+              "s", "N");
+  int stood = 0, lifted = 0, runs = 0;
+  double threshold_N = 0.0;
+  for (bool tasks : {false, true}) {
+    for (const RobustnessCase& c : cases) {
+      RunOptions o = base;
+      o.experiment.mode = firmware::ControlMode::kPartnerAware;
+      o.experiment.partner = partner::PartnerMode::kHelping;
+      o.experiment.robot_mass_error = c.mass_error;
+      o.experiment.robot_mass_error_seed = c.mass_seed;
+      o.experiment.sensor_noise = c.noise;
+      o.experiment.plant_solver_iterations = c.solver_iterations;
+      o.experiment.standing_tasks = tasks;
+      o.keep_records = false;
+      o.progress = false;
+      const RunSummary r = run_sit_to_stand(o);
+      print_case(c, tasks, r);
+      ++runs;
+      stood += r.stood_up ? 1 : 0;
+      lifted += r.at_lift_height ? 1 : 0;
+      threshold_N = r.hand_pull_threshold_N;
+    }
+  }
+  std::printf(
+      "stood up in %d of %d runs, at the lift height (CoM within 2 cm, no fault) in %d.\n"
+      "stood: yes = upright (tilt < 10 deg) on its feet alone at the lift height; lift = at "
+      "the height but not upright or not on its feet alone. pull_L/R: each hand's 50 ms mean "
+      "pull before state 2 (the threshold is %.1f N on single samples).\n",
+      stood, runs, lifted, threshold_N);
+  return 0;
+}
+
+}  // namespace pact::demo

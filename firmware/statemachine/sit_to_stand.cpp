@@ -53,6 +53,29 @@ void SitToStand::reset(double time_s) noexcept {
   start_time_s_ = time_s;
   state_entry_time_s_ = time_s;
   log_.clear();
+  filtered_ = {time_s, 0.0, 0.0, 0.0, 0.0};
+  filter_state_.fill(0.0);
+  filter_primed_.fill(false);
+  filter_time_s_ = time_s;
+}
+
+void SitToStand::filter(const SitToStandInputs& in) noexcept {
+  const double tau_s = config_.force_filter_time_constant_s;
+  const double dt_s = finite(in.time_s, filter_time_s_) ? in.time_s - filter_time_s_ : 0.0;
+  // Exact for an input held over the step, so any tick length is stable.
+  const double a = tau_s > 0.0 ? (dt_s > 0.0 ? 1.0 - std::exp(-dt_s / tau_s) : 0.0) : 1.0;
+  const double raw[4] = {in.left_hand_force_x_N, in.right_hand_force_x_N, in.left_foot_force_z_N,
+                         in.right_foot_force_z_N};
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!finite(raw[k])) continue;  // left out: the average goes on from the finite samples
+    filter_state_[k] =
+        filter_primed_[k] ? filter_state_[k] + a * (raw[k] - filter_state_[k]) : raw[k];
+    filter_primed_[k] = true;
+  }
+  if (finite(in.time_s)) filter_time_s_ = in.time_s;
+  // A non-finite sample reaches its condition as it came, and fails it.
+  auto out = [&](std::size_t k) { return finite(raw[k]) ? filter_state_[k] : raw[k]; };
+  filtered_ = {in.time_s, out(0), out(1), out(2), out(3)};
 }
 
 bool SitToStand::exit_condition_met(const SitToStandInputs& in) const noexcept {
@@ -85,7 +108,9 @@ bool SitToStand::exit_condition_met(const SitToStandInputs& in) const noexcept {
   return false;
 }
 
-bool SitToStand::step(const SitToStandInputs& in) noexcept {
+bool SitToStand::step(const SitToStandInputs& raw) noexcept {
+  filter(raw);
+  const SitToStandInputs& in = filtered_;
   if (!exit_condition_met(in)) return false;
   const SitToStandState from = state_;
   state_ = next(from);

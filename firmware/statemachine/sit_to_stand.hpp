@@ -70,6 +70,10 @@ struct SitToStandConfig {
   // 3 -> 4: each foot's world-z force > threshold and time in state >= minimum.
   double foot_loaded_threshold_N = 50.0;
   double transfer_min_time_s = 0.5;
+  // The conditions read each force through a first-order low-pass of this time constant (0:
+  // single samples), so that one noisy sample of a 6-axis sensor cannot end a state. A step of
+  // F over a threshold T is seen after tau ln(F / (F - T)): 5 ms for 100 N over 10 N at 50 ms.
+  double force_filter_time_constant_s = 0.05;
 
   // Indexed by state_index(). State 1 holds the CoM (zero delta; its 1 s duration is the
   // reference implementation's, the design note gives none) and uses state 2's posture.
@@ -121,7 +125,8 @@ class TransitionLog {
 // The machine. Transitions go 1 -> 2 -> 3 -> 4 only, at most one per step() call, so a state's
 // parameters are seen for at least one tick even when several conditions hold at once.
 // A condition that reads a non-finite input (NaN, inf; the time included) counts as not met, so
-// a failed sensor holds the current state instead of advancing it.
+// a failed sensor holds the current state instead of advancing it; a non-finite force sample
+// is also left out of its filter, which goes on from the last finite ones.
 class SitToStand {
  public:
   // Starts in state 1 with the clock origin at 0 s; call reset() with the real start time.
@@ -142,11 +147,18 @@ class SitToStand {
   }
   const SitToStandConfig& config() const noexcept { return config_; }
   const TransitionLog& log() const noexcept { return log_; }
+  // The forces the last step() compared with the thresholds, at that step's time.
+  const SitToStandInputs& filtered_inputs() const noexcept { return filtered_; }
 
  private:
+  void filter(const SitToStandInputs& in) noexcept;
   bool exit_condition_met(const SitToStandInputs& in) const noexcept;
 
   SitToStandConfig config_;
+  SitToStandInputs filtered_{};
+  std::array<double, 4> filter_state_{};  // the low-passed forces (N), in the inputs' order
+  std::array<bool, 4> filter_primed_{};   // per force: a finite sample has been seen since reset
+  double filter_time_s_ = 0.0;            // the last finite input time (s)
   SitToStandState state_ = SitToStandState::kBalancingSeated;
   double start_time_s_ = 0.0;
   double state_entry_time_s_ = 0.0;

@@ -69,7 +69,14 @@ class SitToStandTest : public ::testing::Test {
     return t_s;
   }
 
-  SitToStandConfig config_;
+  // Single samples, so that a step of the inputs acts on the tick it happens; the filter has
+  // tests of its own (SitToStandFilter).
+  static SitToStandConfig unfiltered() {
+    SitToStandConfig c;
+    c.force_filter_time_constant_s = 0.0;
+    return c;
+  }
+  SitToStandConfig config_ = unfiltered();
   SitToStand sm_{config_};
 };
 
@@ -88,6 +95,7 @@ TEST_F(SitToStandTest, DefaultConfigurationIsTheDesignNotes) {
   EXPECT_EQ(c.move_forward_min_time_s, 1.5);
   EXPECT_EQ(c.foot_loaded_threshold_N, 50.0);
   EXPECT_EQ(c.transfer_min_time_s, 0.5);
+  EXPECT_EQ(c.force_filter_time_constant_s, 0.05);  // the firmware's, not the note's
   ASSERT_EQ(c.states.size(), 4u);
   EXPECT_EQ(c.states[0].com_delta_m, Eigen::Vector3d(0.0, 0.0, 0.0));
   EXPECT_EQ(c.states[1].com_delta_m, Eigen::Vector3d(0.1167, 0.0, 0.0));
@@ -447,6 +455,70 @@ TEST(SitToStandReset, NonFiniteResetTimeNeverTransitions) {
   sm.reset(kNaN);
   EXPECT_TRUE(std::isnan(run_until_transition(sm, 0.0, 10.0, all_met)));
   EXPECT_EQ(sm.state(), SitToStandState::kBalancingSeated);
+}
+
+// ---- The forces' filter (SitToStandConfig::force_filter_time_constant_s). ----
+
+// Seated past the minimum time with no pull, one tick of 100 N on both hands, then none again:
+// the tick at which the machine left state 1, or NaN.
+double after_one_spike(const SitToStandConfig& c) {
+  SitToStand sm{c};
+  const auto spike = [](double t) {
+    return std::abs(t - 3.5) < 0.5 * kTick_s ? all_met(t) : none_met(t);
+  };
+  return run_until_transition(sm, 0.0, 5.0, spike);
+}
+
+TEST(SitToStandFilter, OneNoisySampleDoesNotEndStateOne) {
+  EXPECT_TRUE(std::isnan(after_one_spike(SitToStandConfig{})));  // 100 N * 2 % = 2 N
+  SitToStandConfig single;
+  single.force_filter_time_constant_s = 0.0;
+  EXPECT_NEAR(after_one_spike(single), 3.5, kTimeSlack_s) << "single samples take the spike";
+}
+
+// tau ln(F / (F - T)): when a step of F passes a threshold T through the filter (within a tick:
+// each sample is taken as held over the step before it).
+double filter_delay_s(double tau_s, double F, double T) {
+  return tau_s * std::log(F / (F - T));
+}
+
+TEST(SitToStandFilter, ASustainedPullEndsStateOneAfterTheFiltersDelay) {
+  for (const double tau_s : {0.02, 0.05, 0.2}) {
+    SitToStandConfig c;
+    c.force_filter_time_constant_s = tau_s;
+    SitToStand sm{c};
+    const double t_s = run_until_transition(
+        sm, 0.0, 5.0, [](double t) { return t >= 3.5 - 0.5 * kTick_s ? all_met(t) : none_met(t); });
+    EXPECT_NEAR(t_s, 3.5 + filter_delay_s(tau_s, 100.0, c.hand_pull_threshold_N),
+                kTick_s + kTimeSlack_s)
+        << tau_s;
+  }
+}
+
+// A non-finite sample fails its condition and is left out of the average, which goes on from
+// the finite ones: a NaN burst during the pull delays the transition, it does not stop it.
+TEST(SitToStandFilter, ANaNBurstIsLeftOutOfTheAverage) {
+  SitToStand sm{SitToStandConfig{}};
+  const double t_s = run_until_transition(sm, 0.0, 5.0, [](double t) {
+    SitToStandInputs in = t >= 3.5 - 0.5 * kTick_s ? all_met(t) : none_met(t);
+    if (t > 3.5 && t < 3.6) in.left_hand_force_x_N = kNaN;
+    return in;
+  });
+  // The burst's 0.1 s is lost to the left hand's average (2 N from its one sample at 3.5 s),
+  // which then rises again as if the pull began at 3.6 s.
+  EXPECT_GT(t_s, 3.6);
+  EXPECT_LE(t_s, 3.6 + filter_delay_s(0.05, 100.0, 10.0) + kTick_s + kTimeSlack_s);
+  EXPECT_TRUE(std::isfinite(sm.filtered_inputs().left_hand_force_x_N));
+}
+
+TEST(SitToStandFilter, ResetForgetsTheAverage) {
+  SitToStand sm{SitToStandConfig{}};
+  for (int k = 0; k < 1000; ++k) sm.step(all_met(k * kTick_s));
+  EXPECT_NEAR(sm.filtered_inputs().left_hand_force_x_N, 100.0, 1e-6);
+  sm.reset(1.0);
+  sm.step(none_met(1.0));
+  EXPECT_EQ(sm.filtered_inputs().left_hand_force_x_N, 0.0);  // the first sample, not an average
+  EXPECT_EQ(sm.filtered_inputs().time_s, 1.0);
 }
 
 // ---- Reset and the log. ----

@@ -20,6 +20,7 @@ TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
       "rt.prefault_stack_bytes = 65536\n"
       "controller.mode = cancel\n"
       "controller.standing_tasks = true\n"
+      "controller.force_filter_s = 0.05\n"
       "run.autostart = yes\n"
       "run.duration_s = 5\n"
       "log.path = /var/log/pact.log\n"
@@ -42,6 +43,8 @@ TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
   EXPECT_EQ(c.realtime.prefault_stack_bytes, 65536u);
   EXPECT_EQ(c.controller_mode, "cancel");
   EXPECT_TRUE(c.standing_tasks);
+  EXPECT_DOUBLE_EQ(c.force_filter_s, 0.05);
+  EXPECT_LT(RuntimeConfig{}.force_filter_s, 0.0) << "unset: the experiment's";
   EXPECT_TRUE(c.autostart);
   EXPECT_DOUBLE_EQ(c.duration_s, 5.0);
   EXPECT_EQ(c.log_path, "/var/log/pact.log");
@@ -91,6 +94,9 @@ TEST(RuntimeConfig, BadInputNamesFileLineAndKey) {
        "robot.conf:2: key 'rt.priorty': unknown key"},
       {"\n\nbackend = canbus\n", 3, "backend",
        "robot.conf:3: key 'backend': expected sim or socketcan, got 'canbus'"},
+      {"controller.force_filter_s = -0.1\n", 1, "controller.force_filter_s",
+       "robot.conf:1: key 'controller.force_filter_s': expected a time constant in s, 0..1 (0: "
+       "single samples)"},
       {"period_s = 0\n", 1, "period_s",
        "robot.conf:1: key 'period_s': expected a period in s, 1e-5..1"},
       {"period_s = nan\n", 1, "period_s",

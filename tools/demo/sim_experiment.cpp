@@ -71,6 +71,11 @@ void adapt_to_scene(SimExperiment& e) {
   st.states[1].com_delta_m.x() = 0.05;
   st.feet_loaded_threshold_N = 80.0;
   st.states[3].com_delta_m.z() = 0.16;
+  // Single force samples, not the firmware's 50 ms average. This partner's pull averages 0.6
+  // and 2.5 N on the hands when state 1 ends, far under the 10 N threshold: a noisy sample of
+  // the plant's (about 20 N from tick to tick) ends it at 3.1 s. Averaged, state 1 would end at
+  // 10.9 s, long after the pull (docs/simulation.md, "What the run rests on").
+  st.force_filter_time_constant_s = 0.0;
   // The QP's friction pyramid at half the plant's 1/3: the model's tangential forces on the soles
   // are off by tens of newtons (the bar's interaction is mispredicted, docs/simulation.md), and
   // at 0.3 the anchor sole slid 2.3 cm during the lift. The kinematic base estimate cannot see

@@ -96,6 +96,10 @@ std::string apply(std::string_view key, std::string_view v, RuntimeConfig& c) {
     c.controller_mode = std::string(v);
   } else if (key == "controller.standing_tasks") {
     if (!parse_bool(v, c.standing_tasks)) return "expected true or false";
+  } else if (key == "controller.force_filter_s") {
+    if (!parse_double(v, 0.0, 1.0, d))
+      return "expected a time constant in s, 0..1 (0: single samples)";
+    c.force_filter_s = d;
   } else if (key == "run.autostart") {
     if (!parse_bool(v, c.autostart)) return "expected true or false";
   } else if (key == "run.duration_s") {
@@ -187,6 +191,8 @@ const char* runtime_config_keys() {
          "  controller.mode = partner_aware    partner_aware | cancel | robot_only\n"
          "  controller.standing_tasks = false  momentum observer + base orientation after the "
          "lift\n"
+         "  controller.force_filter_s =        state changes on forces low-passed this long (s)\n"
+         "                                     unset: the experiment's; 0: single samples\n"
          "  run.autostart = false              enable control at once (else: operator start)\n"
          "  run.duration_s = 0                 stop after this long (0: until shutdown)\n"
          "  log.path =                         binary log file (empty: no log)\n"

@@ -43,9 +43,12 @@ struct RuntimeConfig {
   RealtimeSettings realtime;
   std::string controller_mode = "partner_aware";  // or cancel, robot_only (allowed at init)
   bool standing_tasks = false;  // the momentum observer and base-orientation task after the lift
-  bool autostart = false;       // enable control at once (else: operator start)
-  double duration_s = 0.0;      // stop after this long; 0: until shutdown
-  std::string log_path;         // binary log; empty: no log
+  // The state machine's force filter time constant (s); < 0: the experiment's (0, single
+  // samples, built with the simulation; the firmware's 50 ms without it).
+  double force_filter_s = -1.0;
+  bool autostart = false;                          // enable control at once (else: operator start)
+  double duration_s = 0.0;                         // stop after this long; 0: until shutdown
+  std::string log_path;                            // binary log; empty: no log
   std::uint32_t log_decimation = 1;                // log every n-th tick
   std::string operator_socket = "/tmp/pact.sock";  // empty: no operator socket
   SimBackendSettings sim;

@@ -66,6 +66,8 @@ std::unique_ptr<Target> make_sim_target(const daemon::RuntimeConfig& c, hal::Clo
   o.one_tick_delay = c.sim.one_tick_delay;
   o.standing_tasks = c.standing_tasks;
   demo::SimExperiment e = demo::make_sim_experiment(o);
+  if (c.force_filter_s >= 0.0)
+    e.controller.sit_to_stand.force_filter_time_constant_s = c.force_filter_s;
   e.plant.period_s = c.period_s;
   e.controller.period_s = c.period_s;
   return std::make_unique<SimTarget>(e, c, wall, observer);

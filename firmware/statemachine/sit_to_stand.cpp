@@ -68,8 +68,9 @@ void SitToStand::filter(const SitToStandInputs& in) noexcept {
                          in.right_foot_force_z_N};
   for (std::size_t k = 0; k < 4; ++k) {
     if (!finite(raw[k])) continue;  // left out: the average goes on from the finite samples
+    // Unfiltered (a = 1) the sample itself, bit for bit, as before the filter existed.
     filter_state_[k] =
-        filter_primed_[k] ? filter_state_[k] + a * (raw[k] - filter_state_[k]) : raw[k];
+        filter_primed_[k] && a < 1.0 ? filter_state_[k] + a * (raw[k] - filter_state_[k]) : raw[k];
     filter_primed_[k] = true;
   }
   if (finite(in.time_s)) filter_time_s_ = in.time_s;

@@ -511,6 +511,19 @@ TEST(SitToStandFilter, ANaNBurstIsLeftOutOfTheAverage) {
   EXPECT_TRUE(std::isfinite(sm.filtered_inputs().left_hand_force_x_N));
 }
 
+// At 0 the conditions see each sample itself, bit for bit, as before the filter existed.
+TEST(SitToStandFilter, AtZeroTheConditionsSeeTheSampleItself) {
+  SitToStandConfig c;
+  c.force_filter_time_constant_s = 0.0;
+  SitToStand sm{c};
+  const double samples[] = {0.1, 0.3, 1e-300, 123.456, -7.0 / 3.0};
+  for (int k = 0; k < 5; ++k) {
+    sm.step({k * kTick_s, samples[k], samples[4 - k], samples[k], samples[4 - k]});
+    EXPECT_EQ(sm.filtered_inputs().left_hand_force_x_N, samples[k]);
+    EXPECT_EQ(sm.filtered_inputs().right_hand_force_x_N, samples[4 - k]);
+  }
+}
+
 TEST(SitToStandFilter, ResetForgetsTheAverage) {
   SitToStand sm{SitToStandConfig{}};
   for (int k = 0; k < 1000; ++k) sm.step(all_met(k * kTick_s));

@@ -57,6 +57,16 @@ bool write_csv(const RunSummary& run, const std::string& path) {
   return std::fclose(f) == 0;
 }
 
+const char* stood_label(const RunSummary& r) {
+  return r.stood_up ? "yes" : r.at_lift_height ? "lift" : "no";
+}
+
+const char* threshold_basis(double tau_s, char (&buf)[32]) {
+  if (!(tau_s > 0.0)) return "single samples";
+  std::snprintf(buf, sizeof buf, "a %.0f ms average", 1e3 * tau_s);
+  return buf;
+}
+
 void print_summary(const RunOptions& o, const RunSummary& r, const std::string& out_dir) {
   std::printf("sit-to-stand, %s controller, %s partner, %.1f s simulated%s",
               to_string(o.experiment.mode), partner::to_string(o.experiment.partner), o.duration_s,
@@ -71,10 +81,12 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
   std::printf("  states reached:");
   for (const StateEntry& e : r.states) std::printf("  %d at %.3f s", e.state, e.time_s);
   if (r.states.size() > 1) {
+    char buf[32];
     std::printf(
         "\n  the hands' pull in the 50 ms before state 2: left %.1f N, right %.1f N (the "
-        "threshold, %.1f N, is on single samples)",
-        r.pull_before_lean_N[0], r.pull_before_lean_N[1], r.hand_pull_threshold_N);
+        "threshold, %.1f N, is on %s)",
+        r.pull_before_lean_N[0], r.pull_before_lean_N[1], r.hand_pull_threshold_N,
+        threshold_basis(r.force_filter_time_constant_s, buf));
   }
   std::printf("\n  %s", r.stood_up ? "stood up"
                         : r.at_lift_height
@@ -153,7 +165,7 @@ int run_comparison(const RunOptions& base) {
       char t_stand[16] = "-";
       if (r.at_lift_height && r.time_to_stand_s >= 0.0)
         std::snprintf(t_stand, sizeof t_stand, "%.2f", r.time_to_stand_s);
-      const char* stood = r.stood_up ? "yes" : r.at_lift_height ? "lift" : "no";
+      const char* stood = stood_label(r);
       std::printf("%-14s %-9s %-6s %8s %12.0f %9.2f %8.0f%% %9.1f\n", to_string(m),
                   partner::to_string(p), stood, t_stand, r.torque_effort_Nm2s,
                   r.V_decay_rate_23_1_s, 100.0 * r.alpha_negative_fraction_23, r.peak_hand_force_N);

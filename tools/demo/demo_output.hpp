@@ -9,6 +9,12 @@
 namespace pact::demo {
 
 bool write_csv(const RunSummary& run, const std::string& path);
+// A table's "stood" column: yes (upright on its feet alone at the lift height), lift (at the
+// height, not upright or not on its feet alone) or no.
+const char* stood_label(const RunSummary& run);
+// What the state machine compares its thresholds with, for its filter's time constant:
+// "single samples" or "a 50 ms average" (written into buf).
+const char* threshold_basis(double force_filter_time_constant_s, char (&buf)[32]);
 void print_summary(const RunOptions& o, const RunSummary& run, const std::string& out_dir);
 int run_demo(const RunOptions& o, const std::string& out_dir);
 int run_comparison(const RunOptions& base);

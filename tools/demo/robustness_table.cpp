@@ -21,7 +21,7 @@ struct RobustnessCase {
 };
 
 void print_case(const RobustnessCase& c, bool tasks, const RunSummary& r) {
-  const char* stood = r.stood_up ? "yes" : r.at_lift_height ? "lift" : "no";
+  const char* stood = stood_label(r);
   char fell[16] = "-";
   if (r.first_fault_s >= 0.0) std::snprintf(fell, sizeof fell, "%.2f", r.first_fault_s);
   double lean_s = -1.0;
@@ -52,7 +52,7 @@ int run_robustness(const RunOptions& base) {
   std::printf("%-24s %-5s %-5s %8s %8s %9s %-5s %7s %13s\n", "", "", "", "s", "deg", "mm", "only",
               "s", "N");
   int stood = 0, lifted = 0, runs = 0;
-  double threshold_N = 0.0;
+  double threshold_N = 0.0, filter_s = 0.0;  // the state machine's, the same in every run
   for (bool tasks : {false, true}) {
     for (const RobustnessCase& c : cases) {
       RunOptions o = base;
@@ -71,14 +71,16 @@ int run_robustness(const RunOptions& base) {
       stood += r.stood_up ? 1 : 0;
       lifted += r.at_lift_height ? 1 : 0;
       threshold_N = r.hand_pull_threshold_N;
+      filter_s = r.force_filter_time_constant_s;
     }
   }
+  char buf[32];
   std::printf(
       "stood up in %d of %d runs, at the lift height (CoM within 2 cm, no fault) in %d.\n"
       "stood: yes = upright (tilt < 10 deg) on its feet alone at the lift height; lift = at "
       "the height but not upright or not on its feet alone. pull_L/R: each hand's 50 ms mean "
-      "pull before state 2 (the threshold is %.1f N on single samples).\n",
-      stood, runs, lifted, threshold_N);
+      "pull before state 2 (the threshold is %.1f N on %s).\n",
+      stood, runs, lifted, threshold_N, threshold_basis(filter_s, buf));
   return 0;
 }
 

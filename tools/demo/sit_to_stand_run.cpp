@@ -171,6 +171,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
 
   RunSummary summary;
   summary.hand_pull_threshold_N = cc.sit_to_stand.hand_pull_threshold_N;
+  summary.force_filter_time_constant_s = cc.sit_to_stand.force_filter_time_constant_s;
   std::vector<TickRecord> records;
   const auto ticks = static_cast<std::int64_t>(std::llround(o.duration_s / pc.period_s));
   records.reserve(static_cast<std::size_t>(ticks));

@@ -51,13 +51,14 @@ struct StateEntry {
 struct RunSummary {
   std::vector<StateEntry> states;  // entry times, state 1 at 0
   // Each hand's measured world-x force averaged over the 50 ms before state 2 was entered (0
-  // if it never was). The state machine compares single samples with its threshold: an
+  // if it never was). Where the state machine compares single samples with its threshold, an
   // average far below it says the plant's force noise, not the partner's pull, ended state 1.
   std::array<double, 2> pull_before_lean_N{};
-  double hand_pull_threshold_N = 0.0;  // the state machine's, for comparison
-  bool at_lift_height = false;         // in state 4 at the end, no fault, CoM height within 2 cm
-  bool stood_up = false;               // and upright (tilt < 10 degrees), on the feet alone
-  double time_to_stand_s = -1.0;       // entry of state 4 plus its CoM move
+  double hand_pull_threshold_N = 0.0;         // the state machine's, for comparison
+  double force_filter_time_constant_s = 0.0;  // and its forces' filter (0: single samples)
+  bool at_lift_height = false;    // in state 4 at the end, no fault, CoM height within 2 cm
+  bool stood_up = false;          // and upright (tilt < 10 degrees), on the feet alone
+  double time_to_stand_s = -1.0;  // entry of state 4 plus its CoM move
   double final_com_height_m = 0.0;
   double final_com_height_ref_m = 0.0;
   double max_base_tilt_rad = 0.0;

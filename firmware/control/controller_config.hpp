@@ -79,6 +79,9 @@ struct ControllerConfig {
   SitToStandConfig sit_to_stand{};
   PosturalGains postural{};
   double posture_transition_s = 1.0;  // min-jerk time from one state's posture to the next
+  // A posture reference is kept this far inside each joint's stops (more than the QP's range
+  // margin, so that the posture never pulls a joint into the band the QP pushes it out of).
+  double posture_limit_margin_rad = 0.1;
   // Weight of the angular-momentum rows of the task in state 2 (0: not regulated there). Held
   // at zero while the CoM moves forward, the centroidal angular momentum allows only
   // counter-rotations (pelvis forward, chest back) and the CoM stayed 10 cm behind its target.

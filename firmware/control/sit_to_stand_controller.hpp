@@ -14,6 +14,7 @@
 #include "control/controller_config.hpp"
 #include "control/coupled_dynamics.hpp"
 #include "control/dual_active_set_qp.hpp"
+#include "control/joint_range_bounds.hpp"
 #include "control/momentum_observer.hpp"
 #include "control/momentum_task.hpp"
 #include "control/partner_aware_law.hpp"
@@ -355,7 +356,8 @@ class SitToStandController {
   }
 
   // q + dq h + dds h^2 / 2 inside [lower + margin, upper - margin], with dds = H tau + a0: the
-  // joint decelerates before its stop. Bounds beyond accel_cap are left out (not near).
+  // joint decelerates before its stop, and one already past a bound stops there. Bounds beyond
+  // accel_cap are left out (not near).
   void add_joint_range_limits(const Sensors& s) noexcept {
     const QpSettings& g = config_.qp;
     const auto& H = qp_H_;
@@ -365,8 +367,8 @@ class SitToStandController {
       const double q = s.robot.joints[j].position_rad, dq = s.robot.joints[j].velocity_rad_s;
       const double hi = ModelR::kJointLimits[j].upper_rad - g.range_margin_rad;
       const double lo = ModelR::kJointLimits[j].lower_rad + g.range_margin_rad;
-      const double amax = 2.0 * (hi - q - dq * h) / (h * h);
-      const double amin = 2.0 * (lo - q - dq * h) / (h * h);
+      const AccelerationBounds a = joint_range_acceleration_bounds(q, dq, lo, hi, h);
+      const double amax = a.upper_rad_s2, amin = a.lower_rad_s2;
       if (amax < g.range_accel_cap_rad_s2)
         qp_.add(-H.row(j).transpose(), a0(j) - std::max(amax, -g.range_accel_cap_rad_s2));
       if (amin > -g.range_accel_cap_rad_s2)
@@ -563,11 +565,15 @@ class SitToStandController {
       set(kn, p.knee);
       set(ap, p.ankle_pitch);
     }
-    // Some of the design note's postures lie beyond this model's stops (the state-4 elbow):
-    // a reference there only pushes the joint into its stop.
+    // Some of the design note's postures lie beyond this model's stops (the state-3 elbow):
+    // a reference there only pushes the joint into its stop and past the QP's range margin,
+    // which then asks for the opposite. So the references stay posture_limit_margin_rad inside.
+    const double m = config_.posture_limit_margin_rad;
     for (int j = 0; j < kNR; ++j) {
-      target(j) = std::clamp(target(j), ModelR::kJointLimits[j].lower_rad,
-                             ModelR::kJointLimits[j].upper_rad);
+      const auto& l = ModelR::kJointLimits[j];
+      target(j) = l.upper_rad - l.lower_rad > 2.0 * m
+                      ? std::clamp(target(j), l.lower_rad + m, l.upper_rad - m)
+                      : 0.5 * (l.lower_rad + l.upper_rad);
     }
     const JointsR from = posture_reference_.sample(t_s).position;
     posture_reference_.start(from, target, t_s, config_.posture_transition_s);

@@ -107,9 +107,11 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
       r.peak_torque_Nm, r.torque_effort_Nm2s, std::max(0.0, r.max_torque_over_limit_Nm));
   std::printf("  alpha < 0 in %.0f %% of states 2-3; mean V decay rate there %.2f 1/s\n",
               100.0 * r.alpha_negative_fraction_23, r.V_decay_rate_23_1_s);
-  std::printf("  peak hand x-force %.1f N; at the end %d ground contacts, %s\n",
-              r.peak_hand_force_N, r.final_ground_contacts,
-              r.final_feet_only ? "feet only" : "NOT feet only");
+  std::printf(
+      "  peak hand x-force %.1f N; at the end %d ground contacts (%d on the soles), %d on the "
+      "chair: %s\n",
+      r.peak_hand_force_N, r.final_ground_contacts, r.final_ground_contacts_feet,
+      r.final_chair_contacts, r.final_feet_only ? "feet only" : "NOT feet only");
   std::printf(
       "  slip: thighs on the chair (states 1-2) up to %.3f m/s, feet (3-4) up to %.3f m/s\n",
       r.max_seat_slip_m_s, r.max_foot_slip_m_s);

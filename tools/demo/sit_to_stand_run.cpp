@@ -123,6 +123,8 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
     r.faults = end.faults;
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
     r.final_ground_contacts = c.ground_contacts;
+    r.final_ground_contacts_feet = c.ground_contacts_feet;
+    r.final_chair_contacts = c.chair_contacts;
     r.final_feet_only = c.ground_contacts > 0 && c.ground_contacts == c.ground_contacts_feet &&
                         c.chair_contacts == 0;
     r.at_lift_height =

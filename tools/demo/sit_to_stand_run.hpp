@@ -72,6 +72,8 @@ struct RunSummary {
   double peak_hand_force_N = 0.0;
   bool final_feet_only = false;  // at the end only the feet touch the ground (and not the chair)
   int final_ground_contacts = 0;
+  int final_ground_contacts_feet = 0;  // of those, on a sole
+  int final_chair_contacts = 0;
   double max_foot_slip_m_s = 0.0;  // from state 3 on
   double max_seat_slip_m_s = 0.0;  // thighs on the chair, states 1-2, after 0.5 s
   std::uint32_t faults = 0;        // latched at the end

@@ -2,8 +2,8 @@
 // partner's joints through the HAL in position mode, as the paper's position-controlled iCub
 // was. It holds the posture it finds at start, then after a delay moves torso pitch, shoulder
 // pitch and elbows along minimum-jerk references: pulling the robot up (helping), staying
-// put (passive), or pushing it back into the chair (opposing). A helper lets go of its pose
-// after the pull, so that the bar follows the rising robot.
+// put (passive), or pushing it back into the chair (opposing). A helper's arms let go after
+// the pull, so that the bar follows the rising robot; its torso holds.
 #pragma once
 
 #include <Eigen/Core>
@@ -54,10 +54,13 @@ struct PartnerDriverConfig {
   double torso_pitch_rad = 0.35;
   double shoulder_pitch_rad = 0.0;
   double elbow_rad = -0.70;
-  // A helper pulls, then yields: from release_s on (helping only; < 0: never) its torso and arm
+  // A helper pulls, then yields: from release_s on (helping only; < 0: never) its arm
   // references follow the measured joints with this time constant, so that the bar goes where
   // the rising robot takes it. Held stiffly where the pull ended, the bar is ahead of where
-  // the standing robot's hands must be, and the robot's straight arms are pulled forward.
+  // the standing robot's hands must be, and the robot's straight arms are pulled forward. The
+  // torso keeps the pose the pull ended in: yielding too, it sank under its own weight (its
+  // references followed its sag), from 0.46 to 0.89 rad of pitch in 15 s, onto the bar, and
+  // the robot carried it, leaning back 20 degrees (docs/simulation.md, tenth session).
   double release_s = 4.5;
   double release_time_constant_s = 0.5;
 };
@@ -95,9 +98,8 @@ class PartnerDriver {
     held_ = q0;
     last_time_s_ = 0.0;
     yields_.fill(false);
-    for (J j : {J::torso_pitch, J::torso_roll, J::torso_yaw, J::l_shoulder_pitch,
-                J::l_shoulder_roll, J::l_shoulder_yaw, J::l_elbow, J::r_shoulder_pitch,
-                J::r_shoulder_roll, J::r_shoulder_yaw, J::r_elbow}) {
+    for (J j : {J::l_shoulder_pitch, J::l_shoulder_roll, J::l_shoulder_yaw, J::l_elbow,
+                J::r_shoulder_pitch, J::r_shoulder_roll, J::r_shoulder_yaw, J::r_elbow}) {
       yields_[static_cast<int>(j)] = true;
     }
   }
@@ -127,7 +129,7 @@ class PartnerDriver {
   PartnerDriverConfig config_;
   firmware::MinJerk<kJoints> reference_;
   Vector held_ = Vector::Zero();        // the references sent last (rad)
-  std::array<bool, kJoints> yields_{};  // the torso and arm joints
+  std::array<bool, kJoints> yields_{};  // the arm joints
   double last_time_s_ = 0.0;
 };
 

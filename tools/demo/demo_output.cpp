@@ -34,7 +34,7 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (int j = 0; j < kN; ++j)
       std::fprintf(f, ",q_%s_%s_rad", agent, model::pact_icub::kJointNames[j]);
   }
-  std::fprintf(f, "\n");
+  std::fprintf(f, ",l_hand_fz_N,r_hand_fz_N\n");
   for (const TickRecord& t : run.records) {
     std::fprintf(f, "%.3f,%d,%u", t.time_s, t.state, t.faults);
     for (double v : t.com_m) std::fprintf(f, ",%.6f", v);
@@ -52,7 +52,7 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_torque_Nm[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.robot_position_rad[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_position_rad[j]);
-    std::fprintf(f, "\n");
+    std::fprintf(f, ",%.4f,%.4f\n", t.hand_force_z_N[0], t.hand_force_z_N[1]);
   }
   return std::fclose(f) == 0;
 }

@@ -216,9 +216,11 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     const auto& frames = scene.robot.sites.wrench_frame;
     for (int s = 0; s < 2; ++s) {
       const auto& w = sensors->robot.wrenches[site_hands[s]].wrench;
-      t.hand_force_x_N[s] = (plant.frame_pose(sim::Agent::kRobot, frames[site_hands[s]]).linear() *
-                             Eigen::Vector3d(w[0], w[1], w[2]))
-                                .x();
+      const Eigen::Vector3d hand_force_N =
+          plant.frame_pose(sim::Agent::kRobot, frames[site_hands[s]]).linear() *
+          Eigen::Vector3d(w[0], w[1], w[2]);
+      t.hand_force_x_N[s] = hand_force_N.x();
+      t.hand_force_z_N[s] = hand_force_N.z();
       const auto& f = sensors->robot.wrenches[site_feet[s]].wrench;
       t.foot_force_z_N[s] = (plant.frame_pose(sim::Agent::kRobot, frames[site_feet[s]]).linear() *
                              Eigen::Vector3d(f[0], f[1], f[2]))

@@ -35,6 +35,7 @@ struct TickRecord {
   std::array<double, 32> partner_torque_Nm;
   std::array<double, 32> robot_position_rad, partner_position_rad;  // encoders
   std::array<double, 2> hand_force_x_N;        // world x-force on each robot hand, as measured
+  std::array<double, 2> hand_force_z_N;        // and its world z-force (< 0: pulled down)
   std::array<double, 2> hand_force_x_model_N;  // as the controller's coupled model predicts it
   std::array<double, 2> foot_force_z_N;
   double chair_force_N;

@@ -103,6 +103,12 @@ struct ControllerConfig {
   // sensor noise, it falls, see docs/simulation.md).
   MomentumObserverConfig momentum_observer{};
   BaseOrientationTask base_orientation{};
+  // Once standing, the arms' postural weight in the QP times this (1: as the other joints).
+  // At 1 the QP held 17-20 N m on each shoulder roll, squeezing the bar: in the coupled model
+  // (two hand-to-hand welds, not one rigid bar) that squeeze moves the robot, in the plant it
+  // is an internal force of the bar. At 30 the shoulders' roll takes 2-4 N m and the nominal
+  // run's pelvis ends 5.2 degrees from upright instead of 14.8 (docs/simulation.md).
+  double standing_arm_posture_weight = 30.0;
 
   // Where the agents are at start: the world pose of each one's anchor contact frame (the
   // robot's left thigh contact on the chair, the partner's left sole on the ground).

@@ -255,7 +255,10 @@ class SitToStandController {
     const auto& D = law_.Delta();
     const double lambda = std::max(config_.law.pinv_damping, 1e-3);
     JointsR w_posture;
-    for (int j = 0; j < kNR; ++j) w_posture(j) = lambda * lambda / std::max(weight_inv(j), 1e-6);
+    for (int j = 0; j < kNR; ++j) {
+      w_posture(j) = lambda * lambda / std::max(weight_inv(j), 1e-6);
+      if (standing_ && arm_joint_[j]) w_posture(j) *= config_.standing_arm_posture_weight;
+    }
     Eigen::Matrix<double, kNR, kNR> P;
     P.noalias() = D.transpose() * D;
     P.diagonal() += w_posture;
@@ -530,8 +533,12 @@ class SitToStandController {
         {J::l_hip_pitch, J::l_hip_roll, J::l_hip_yaw, J::l_knee, J::l_ankle_pitch, J::l_ankle_roll},
         {J::r_hip_pitch, J::r_hip_roll, J::r_hip_yaw, J::r_knee, J::r_ankle_pitch,
          J::r_ankle_roll}};
+    arm_joint_.fill(false);
     for (const auto& arm : arms) {
-      for (int k = 0; k < 4; ++k) set(arm[k], g.arm_Nm_rad[k]);
+      for (int k = 0; k < 4; ++k) {
+        set(arm[k], g.arm_Nm_rad[k]);
+        arm_joint_[static_cast<int>(arm[k])] = true;
+      }
     }
     for (const auto& leg : legs) {
       for (int k = 0; k < 6; ++k) set(leg[k], g.leg_Nm_rad[k]);
@@ -665,6 +672,7 @@ class SitToStandController {
   RobotContacts robot_contacts_ = RobotContacts::kUpperLegs;
   MinJerk<kNR> posture_reference_;
   JointsR kp_, torque_limit_;
+  std::array<bool, kNR> arm_joint_{};  // shoulders and elbows
   std::uint32_t faults_ = 0;
   std::uint32_t limited_ = 0;
   std::uint64_t tick_count_ = 0;

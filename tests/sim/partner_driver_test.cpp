@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "pact_icub_algorithms.hpp"
 
 namespace {
@@ -55,6 +57,37 @@ TEST(PartnerDriver, AfterTheReleaseTheArmsFollowTheRobotAndTheTorsoHolds) {
   EXPECT_NEAR(f.reference(J::r_elbow), f.sensors.joints[idx(J::r_elbow)].position_rad, 0.01);
   EXPECT_DOUBLE_EQ(f.reference(J::torso_pitch), torso_pulled);
   EXPECT_DOUBLE_EQ(f.reference(J::l_knee), knee_held);  // the legs hold, as always
+}
+
+// With the boards' arm stiffness given, a yielding arm's reference leads its joint by the
+// gravity torque over that stiffness: the position loop then holds the arm's own weight.
+TEST(PartnerDriver, YieldingWithTheArmStiffnessTheArmsHoldTheirOwnWeight) {
+  PartnerDriverConfig c;
+  c.arm_position_kp_Nm_rad = 60.0;
+  PartnerDriver<Model> driver(c);
+  Fixture f;
+  f.sensors.joints[idx(J::l_shoulder_pitch)].position_rad = -0.8;  // the upper arm forward
+  f.sensors.joints[idx(J::l_elbow)].position_rad = 0.5;
+  driver.start(f.sensors);
+  double t = 0.0;
+  for (; t < c.release_s + 10.0 * c.release_time_constant_s; t += 0.001)
+    driver.command(f.sensors, t, f.cmd);
+
+  // The model's gravity torques, the left sole level (as the driver assumes).
+  Model::Configuration q;
+  Model::Data d{};
+  for (int j = 0; j < kN; ++j) q.joint_positions_rad(j) = f.sensors.joints[j].position_rad;
+  Model::forward_kinematics(q, d);
+  q.base_rotation = d.frame_rotation[static_cast<int>(Model::FrameId::l_sole)].transpose().eval();
+  Model::forward_kinematics(q, d);
+  Model::spatial_inertias(d);
+  Model::gravity_forces(d);
+  for (J j : {J::l_shoulder_pitch, J::l_elbow, J::r_shoulder_pitch}) {
+    const double lead = f.reference(j) - f.sensors.joints[idx(j)].position_rad;
+    EXPECT_NEAR(c.arm_position_kp_Nm_rad * lead, d.gravity_forces(6 + idx(j)), 1e-3) << idx(j);
+  }
+  // An arm held forward needs a real torque at the shoulder, so the lead is not zero.
+  EXPECT_GT(std::abs(d.gravity_forces(6 + idx(J::l_shoulder_pitch))), 0.5);
 }
 
 TEST(PartnerDriver, APassivePartnerHoldsItsStartPoseAndNeverYields) {

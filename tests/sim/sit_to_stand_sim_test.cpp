@@ -196,41 +196,35 @@ void expect_stood_up(const RunSummary& r) {
 }
 
 // With the standing tasks (the momentum observer and the base-orientation task, after the
-// lift) and 5 % mass error, the robot holds the lift height on its feet alone to 20 s, the CoM
-// within 3.1 mm of its reference, for the mass seeds 1, 2, 3, 5, 6 and 7 (4 touches the chair;
-// docs/simulation.md). Two of those that fell in the lift before the tenth session:
-void expect_holds_lift_height(const RunSummary& r) {
-  expect_up_and_holding(r);
-  EXPECT_NEAR(r.final_com_height_m, r.final_com_height_ref_m, 0.005);
-}
-
-TEST(SitToStandSim, WithTheStandingTasksAndMassErrorSeedTwoItHoldsTheLiftHeightOnItsFeet) {
-  RunOptions o = run_for(20.0);
-  o.experiment.standing_tasks = true;
-  o.experiment.robot_mass_error = 0.05;
-  o.experiment.robot_mass_error_seed = 2;
-  expect_holds_lift_height(pact::demo::run_sit_to_stand(o));
-}
-
-TEST(SitToStandSim, WithTheStandingTasksAndMassErrorSeedSixItHoldsTheLiftHeightOnItsFeet) {
-  RunOptions o = run_for(20.0);
-  o.experiment.standing_tasks = true;
-  o.experiment.robot_mass_error = 0.05;
-  o.experiment.robot_mass_error_seed = 6;
-  expect_holds_lift_height(pact::demo::run_sit_to_stand(o));
-}
-
-// Not yet: standing, the pelvis leans back 12.6-18.1 degrees with the standing tasks (14.8 in
-// the nominal run) and 16.5-20.0 without them; the bound is 10. Until the tenth session the
-// nominal run with the tasks stood at 6.7 degrees, the one run of 22 that did, while the lift
-// fell for 4 of the 7 mass seeds; the changes that made the lift hold in 20 of 22 runs cost
-// that (docs/simulation.md). Disabled rather than loosened.
-TEST(SitToStandSim, DISABLED_WithTheStandingTasksItStandsUpWithinTwentySeconds) {
+// lift) the nominal run stands: 5.2 degrees of tilt at 20 s, the CoM within 3.2 mm of its
+// reference. So do 4 of the 7 mass-error seeds with the tasks (2, 3, 6 and 7; 1, 4 and 5
+// stay 11.0-15.6 degrees back: `pact_demo --robustness`, docs/simulation.md).
+TEST(SitToStandSim, WithTheStandingTasksItStandsUpWithinTwentySeconds) {
   RunOptions o = run_for(20.0);
   o.experiment.standing_tasks = true;
   expect_stood_up(pact::demo::run_sit_to_stand(o));
 }
 
+// Two of the seeds that fell in the lift before the tenth session.
+TEST(SitToStandSim, WithTheStandingTasksAndMassErrorSeedTwoItStandsUp) {
+  RunOptions o = run_for(20.0);
+  o.experiment.standing_tasks = true;
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.robot_mass_error_seed = 2;
+  expect_stood_up(pact::demo::run_sit_to_stand(o));
+}
+
+TEST(SitToStandSim, WithTheStandingTasksAndMassErrorSeedSixItStandsUp) {
+  RunOptions o = run_for(20.0);
+  o.experiment.standing_tasks = true;
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.robot_mass_error_seed = 6;
+  expect_stood_up(pact::demo::run_sit_to_stand(o));
+}
+
+// Not yet: without the standing tasks the pelvis stays 13.7-16.2 degrees back, and with them,
+// 5 % mass error and noise on together (seed 7), 12.4 degrees; the bound is 10. Disabled
+// rather than loosened.
 TEST(SitToStandSim, DISABLED_StandsUpWithHelpWithinTwentySeconds) {
   RunOptions o = run_for(20.0);
   expect_stood_up(pact::demo::run_sit_to_stand(o));

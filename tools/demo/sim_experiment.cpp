@@ -35,6 +35,9 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
   e.controller.partner_anchor_R = pa.linear();
   e.controller.partner_anchor_p_m = pa.translation();
   e.partner.mode = o.partner;
+  // The helper's arms hold their own weight while they yield (the driver needs its boards' arm
+  // stiffness to turn the arms' gravity torques into reference offsets).
+  e.partner.arm_position_kp_Nm_rad = e.plant.boards.arm_position_kp_Nm_rad;
   adapt_to_scene(e);
   return e;
 }

@@ -63,6 +63,11 @@ struct PartnerDriverConfig {
   // the robot carried it, leaning back 20 degrees (docs/simulation.md, tenth session).
   double release_s = 4.5;
   double release_time_constant_s = 0.5;
+  // Yielding, each arm reference leads the measured joint by the arm's gravity torque over its
+  // position loop's stiffness, so that the loop holds the arm's own weight (> 0: the boards' arm
+  // kp; 0: plain follow). Plain, the references followed the arms' sag and the arms hung on the
+  // robot's hands: 20-30 N down on each, standing (docs/simulation.md, tenth session).
+  double arm_position_kp_Nm_rad = 0.0;
 };
 
 template <typename Model>
@@ -114,8 +119,9 @@ class PartnerDriver {
     } else {
       const double dt_s = std::clamp(t_s - last_time_s_, 0.0, 0.01);
       const double a = std::min(1.0, dt_s / std::max(config_.release_time_constant_s, 1e-3));
+      if (config_.arm_position_kp_Nm_rad > 0.0) arm_gravity_lead(partner);
       for (int j = 0; j < kJoints; ++j) {
-        if (yields_[j]) held_(j) += a * (partner.joints[j].position_rad - held_(j));
+        if (yields_[j]) held_(j) += a * (partner.joints[j].position_rad + lead_(j) - held_(j));
       }
     }
     last_time_s_ = t_s;
@@ -125,12 +131,30 @@ class PartnerDriver {
   const PartnerDriverConfig& config() const { return config_; }
 
  private:
+  // lead_ = g(q) / kp on the yielding joints, g the model's gravity torques at the measured
+  // joints with the base turned so that the left sole is level (the partner stands on it).
+  void arm_gravity_lead(const hal::AgentSensors<kJoints>& partner) {
+    typename Model::Configuration q;
+    for (int j = 0; j < kJoints; ++j) q.joint_positions_rad(j) = partner.joints[j].position_rad;
+    Model::forward_kinematics(q, data_);
+    q.base_rotation =
+        data_.frame_rotation[static_cast<int>(Model::FrameId::l_sole)].transpose().eval();
+    Model::forward_kinematics(q, data_);
+    Model::spatial_inertias(data_);
+    Model::gravity_forces(data_);
+    for (int j = 0; j < kJoints; ++j) {
+      lead_(j) = yields_[j] ? data_.gravity_forces(6 + j) / config_.arm_position_kp_Nm_rad : 0.0;
+    }
+  }
+
   static constexpr double kLimitMargin_rad = 0.05;
   PartnerDriverConfig config_;
   firmware::MinJerk<kJoints> reference_;
   Vector held_ = Vector::Zero();        // the references sent last (rad)
   std::array<bool, kJoints> yields_{};  // the arm joints
   double last_time_s_ = 0.0;
+  Vector lead_ = Vector::Zero();  // rad, added to the measured joints while yielding
+  typename Model::Data data_{};
 };
 
 }  // namespace pact::partner

@@ -107,7 +107,7 @@ struct ControllerConfig {
   // At 1 the QP held 17-20 N m on each shoulder roll, squeezing the bar: in the coupled model
   // (two hand-to-hand welds, not one rigid bar) that squeeze moves the robot, in the plant it
   // is an internal force of the bar. At 30 the shoulders' roll takes 2-4 N m and the nominal
-  // run's pelvis ends 5.2 degrees from upright instead of 14.8 (docs/simulation.md).
+  // run's pelvis ends 5.2 degrees from upright instead of 14.4 (docs/simulation.md).
   double standing_arm_posture_weight = 30.0;
 
   // Where the agents are at start: the world pose of each one's anchor contact frame (the

@@ -65,8 +65,8 @@ struct PartnerDriverConfig {
   double release_time_constant_s = 0.5;
   // Yielding, each arm reference leads the measured joint by the arm's gravity torque over its
   // position loop's stiffness, so that the loop holds the arm's own weight (> 0: the boards' arm
-  // kp; 0: plain follow). Plain, the references followed the arms' sag and the arms hung on the
-  // robot's hands: 20-30 N down on each, standing (docs/simulation.md, tenth session).
+  // kp; 0: plain follow). Plain, the references follow the arms' sag under gravity, as the
+  // torso's did: a helper carries its own arms.
   double arm_position_kp_Nm_rad = 0.0;
 };
 

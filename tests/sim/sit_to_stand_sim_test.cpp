@@ -206,20 +206,20 @@ TEST(SitToStandSim, WithTheStandingTasksItStandsUpWithinTwentySeconds) {
 }
 
 // Two of the seeds that fell in the lift before the tenth session.
-TEST(SitToStandSim, WithTheStandingTasksAndMassErrorSeedTwoItStandsUp) {
+RunOptions standing_tasks_with_mass_error_seed(unsigned seed) {
   RunOptions o = run_for(20.0);
   o.experiment.standing_tasks = true;
   o.experiment.robot_mass_error = 0.05;
-  o.experiment.robot_mass_error_seed = 2;
-  expect_stood_up(pact::demo::run_sit_to_stand(o));
+  o.experiment.robot_mass_error_seed = seed;
+  return o;
+}
+
+TEST(SitToStandSim, WithTheStandingTasksAndMassErrorSeedTwoItStandsUp) {
+  expect_stood_up(pact::demo::run_sit_to_stand(standing_tasks_with_mass_error_seed(2)));
 }
 
 TEST(SitToStandSim, WithTheStandingTasksAndMassErrorSeedSixItStandsUp) {
-  RunOptions o = run_for(20.0);
-  o.experiment.standing_tasks = true;
-  o.experiment.robot_mass_error = 0.05;
-  o.experiment.robot_mass_error_seed = 6;
-  expect_stood_up(pact::demo::run_sit_to_stand(o));
+  expect_stood_up(pact::demo::run_sit_to_stand(standing_tasks_with_mass_error_seed(6)));
 }
 
 // Not yet: without the standing tasks the pelvis stays 13.7-16.2 degrees back, and with them,

@@ -100,6 +100,15 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
               1e3 * (r.final_com_height_m - r.final_com_height_ref_m));
   std::printf("  base tilt: max %.1f deg, final %.1f deg\n", r.max_base_tilt_rad * kRadToDeg,
               r.final_base_tilt_rad * kRadToDeg);
+  std::printf(
+      "  posture at the end: torso pitch %+.1f deg (< 0: bent back), twist %.1f deg "
+      "(largest torso or hip yaw); on a stop:",
+      r.final_torso_pitch_rad * kRadToDeg, r.final_twist_rad * kRadToDeg);
+  if (r.final_joints_at_stop == 0) std::printf(" none");
+  for (int j = 0; j < model::pact_icub::kNumJoints; ++j) {
+    if (r.final_joints_at_stop >> j & 1u) std::printf(" %s", model::pact_icub::kJointNames[j]);
+  }
+  std::printf("\n");
   std::printf("  RMS CoM error per state (mm):");
   for (int s = 0; s < 4; ++s) std::printf("  %d: %.1f", s + 1, 1e3 * r.rms_com_error_m[s]);
   std::printf(

@@ -69,6 +69,8 @@ std::array<double, 2> mean_hand_force_before(const std::vector<TickRecord>& rec,
   return sum;
 }
 
+constexpr double kAtStop_rad = 0.02;  // a joint this close to a limit is resting on its stop
+
 void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRecord>& rec) {
   const double dt = 1e-3;
   int last_state = 0;
@@ -120,6 +122,18 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
     r.final_com_height_m = end.com_m[2];
     r.final_com_height_ref_m = end.com_desired_m[2];
     r.final_base_tilt_rad = end.base_tilt_rad;
+    using J = Model::Joint;
+    r.final_torso_pitch_rad = end.robot_position_rad[static_cast<int>(J::torso_pitch)];
+    for (J j : {J::torso_yaw, J::l_hip_yaw, J::r_hip_yaw}) {
+      r.final_twist_rad =
+          std::max(r.final_twist_rad, std::abs(end.robot_position_rad[static_cast<int>(j)]));
+    }
+    for (int j = 0; j < kN; ++j) {
+      const auto& l = Model::kJointLimits[j];
+      const double q = end.robot_position_rad[j];
+      if (q < l.lower_rad + kAtStop_rad || q > l.upper_rad - kAtStop_rad)
+        r.final_joints_at_stop |= 1u << j;
+    }
     r.faults = end.faults;
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
     r.final_ground_contacts = c.ground_contacts;

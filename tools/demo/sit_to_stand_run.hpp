@@ -64,6 +64,12 @@ struct RunSummary {
   double final_com_height_ref_m = 0.0;
   double max_base_tilt_rad = 0.0;
   double final_base_tilt_rad = 0.0;
+  // The robot's posture at the end, from its encoders: the base tilt alone can look upright
+  // while the chest is bent back onto the torso's stop or the body twisted at torso and hips
+  // (docs/simulation.md, eleventh session).
+  double final_torso_pitch_rad = 0.0;       // < 0: the chest bent back over the pelvis
+  double final_twist_rad = 0.0;             // the largest |yaw| of torso and hips
+  std::uint32_t final_joints_at_stop = 0;   // bit j: joint j within 0.02 rad of a limit
   std::array<double, 4> rms_com_error_m{};  // per state, 3-D
   double peak_torque_Nm = 0.0;
   double torque_effort_Nm2s = 0.0;          // integral of |tau|^2

@@ -71,6 +71,20 @@ struct BaseOrientationTask {
   bool roll = true;  // off: pitch only
 };
 
+// A joint-space posture task on the torso and legs, a term of the QP on the feet once standing:
+// each joint's acceleration toward stiffness * (posture - q) - damping * dq, the residual of
+// joint j weighted by its own inertia M_jj squared (torque units, so that an ankle's 1e-3 kg m^2
+// does not swamp the hip's). The postural torque alone, pulled toward tau_0 in torque space,
+// does not move these joints: in the closed chain of feet, arms and bar its torques end as
+// internal forces, and the robot stood twisted 16-32 degrees at torso and hips, its chest on
+// the torso's back stop (docs/simulation.md, eleventh session).
+struct StandingPostureTask {
+  bool enabled = false;
+  double weight = 1.0;           // per (N m)^2, as the momentum rows' N^2 and (N m)^2
+  double stiffness_1_s2 = 10.0;  // a correction over about a second
+  double damping_1_s = 6.3246;   // 2 sqrt(stiffness): critical
+};
+
 struct ControllerConfig {
   double period_s = 0.001;
   ControlMode mode = ControlMode::kPartnerAware;
@@ -98,11 +112,13 @@ struct ControllerConfig {
   double torque_limit_Nm = 60.0;       // saturation; the model's effort limit if lower
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
   SensorLimits sensor_limits{};
-  // For standing, both act only in the final state once its CoM move has ended (off by
-  // default: on the nominal run they make the robot stand; with 5 % mass error, alone or with
-  // sensor noise, it falls, see docs/simulation.md).
+  // The standing tasks: these three act only in the final state once its CoM move has ended.
+  // Off by default, as a set (`--standing-tasks`): with them the robustness table's runs stand
+  // in 5 of 11, without them in none, but the one with the plant's solver at 100 iterations
+  // falls (docs/simulation.md).
   MomentumObserverConfig momentum_observer{};
   BaseOrientationTask base_orientation{};
+  StandingPostureTask standing_posture{};
   // Once standing, the arms' postural weight in the QP times this (1: as the other joints).
   // At 1 the QP held 17-20 N m on each shoulder roll, squeezing the bar: in the coupled model
   // (two hand-to-hand welds, not one rigid bar) that squeeze moves the robot, in the plant it

@@ -268,6 +268,7 @@ class SitToStandController {
 
     coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_, qp_base_H_, qp_base_a0_);
     if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(P, q);
+    if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, P, q);
     qp_.clear();
     add_sole_limits();
     for (int j = 0; j < kNR; ++j) {
@@ -299,6 +300,25 @@ class SitToStandController {
       const double target = -g.stiffness_1_s2 * angle_rad[k] - g.damping_1_s * omega(k);
       P.noalias() += g.weight * h * h.transpose();
       q.noalias() += g.weight * (qp_base_a0_(3 + k) - target) * h;
+    }
+  }
+
+  // The torso's and legs' accelerations (rows of the joints' acceleration map) toward the
+  // posture's PD, each as |M_jj (h_j^T tau + a0_j - target_j)|^2 w: see StandingPostureTask.
+  void add_standing_posture_task(const Sensors& s, Eigen::Matrix<double, kNR, kNR>& P,
+                                 JointsR& q) const noexcept {
+    const StandingPostureTask& g = config_.standing_posture;
+    const JointsR posture = posture_reference_.sample(s.time_s).position;
+    for (int j = 0; j < kNR; ++j) {
+      if (arm_joint_[j]) continue;  // the arms have their own standing weight
+      const hal::JointSample& x = s.robot.joints[j];
+      const double target =
+          g.stiffness_1_s2 * (posture(j) - x.position_rad) - g.damping_1_s * x.velocity_rad_s;
+      const double inertia = dR_.mass_matrix(6 + j, 6 + j);
+      const double w = g.weight * inertia * inertia;
+      const JointsR h = qp_H_.row(j).transpose();
+      P.noalias() += w * h * h.transpose();
+      q.noalias() += w * (qp_a0_(j) - target) * h;
     }
   }
 

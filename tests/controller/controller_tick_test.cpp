@@ -283,16 +283,17 @@ TEST(ControllerTickGuard, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
   EXPECT_GT(limited, 0) << "the guard was active, not merely unneeded";
 }
 
-// Standing (state 4 once its CoM move has ended) the momentum observer and the base-orientation
-// task act, and nothing else changes: until then the commands are those of a controller without
-// them, bit for bit. The synthetic frame never moves, so the sensors' momentum rate (160 N on
-// the feet and 40 N forward on the hands against the robot's weight) is far from what the
-// model predicts: the observer's estimate must grow from zero.
+// Standing (state 4 once its CoM move has ended) the momentum observer, the base-orientation
+// task and the standing posture task act, and nothing else changes: until then the commands are
+// those of a controller without them, bit for bit. The synthetic frame never moves, so the sensors'
+// momentum rate (160 N on the feet and 40 N forward on the hands against the robot's weight) is far
+// from what the model predicts: the observer's estimate must grow from zero.
 TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) {
   using pact::firmware::SitToStandState;
   pact::firmware::ControllerConfig with;
   with.momentum_observer.enabled = true;
   with.base_orientation.enabled = true;
+  with.standing_posture.enabled = true;
   auto a = std::make_unique<Controller>(with);
   auto b = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
   ASSERT_TRUE(a->init(seated_frame(0.0)));

@@ -195,7 +195,7 @@ class SitToStandController {
     JointsR limit = torque_limit_;
     limited_ = 0;
     if (config_.contact_qp && robot_contacts_ == RobotContacts::kFeet) {
-      solve_on_feet(s, tau_0, weight_inv, tau);
+      solve_on_feet(s, posture, tau_0, weight_inv, tau);
     } else {
       if (config_.cop_guard && robot_contacts_ == RobotContacts::kFeet)
         limit_ankles_to_cop(s, limit);
@@ -250,8 +250,8 @@ class SitToStandController {
   // acceleration keeping it inside its range over a short horizon. An end stop's torque is not
   // in the model: every fall before this hit one (ankles, torso, knees) and the model's
   // prediction failed from there.
-  void solve_on_feet(const Sensors& s, const JointsR& tau_0, const JointsR& weight_inv,
-                     JointsR& tau) noexcept {
+  void solve_on_feet(const Sensors& s, const JointsR& posture, const JointsR& tau_0,
+                     const JointsR& weight_inv, JointsR& tau) noexcept {
     const auto& D = law_.Delta();
     const double lambda = std::max(config_.law.pinv_damping, 1e-3);
     JointsR w_posture;
@@ -268,7 +268,7 @@ class SitToStandController {
 
     coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_, qp_base_H_, qp_base_a0_);
     if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(P, q);
-    if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, P, q);
+    if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, posture, P, q);
     qp_.clear();
     add_sole_limits();
     for (int j = 0; j < kNR; ++j) {
@@ -305,10 +305,9 @@ class SitToStandController {
 
   // The torso's and legs' accelerations (rows of the joints' acceleration map) toward the
   // posture's PD, each as |M_jj (h_j^T tau + a0_j - target_j)|^2 w: see StandingPostureTask.
-  void add_standing_posture_task(const Sensors& s, Eigen::Matrix<double, kNR, kNR>& P,
-                                 JointsR& q) const noexcept {
+  void add_standing_posture_task(const Sensors& s, const JointsR& posture,
+                                 Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept {
     const StandingPostureTask& g = config_.standing_posture;
-    const JointsR posture = posture_reference_.sample(s.time_s).position;
     for (int j = 0; j < kNR; ++j) {
       if (arm_joint_[j]) continue;  // the arms have their own standing weight
       const hal::JointSample& x = s.robot.joints[j];

@@ -80,9 +80,8 @@ int run_robustness(const RunOptions& base) {
       "stood up in %d of %d runs, at the lift height (CoM within 2 cm, no fault) in %d.\n"
       "stood: yes = upright (tilt < 10 deg) on its feet alone at the lift height; lift = at "
       "the height but not upright or not on its feet alone. torso: its pitch joint (< 0: bent "
-      "back; the stop is -20 deg); twist: the largest torso or hip yaw. pull_L/R: each hand's 50 "
-      "ms mean "
-      "pull before state 2 (the threshold is %.1f N on %s).\n",
+      "back; the stop is -20 deg); twist: the largest torso or hip yaw.\n"
+      "pull_L/R: each hand's 50 ms mean pull before state 2 (the threshold is %.1f N on %s).\n",
       stood, runs, lifted, threshold_N, threshold_basis(filter_s, buf));
   return 0;
 }

@@ -70,6 +70,7 @@ std::array<double, 2> mean_hand_force_before(const std::vector<TickRecord>& rec,
 }
 
 constexpr double kAtStop_rad = 0.02;  // a joint this close to a limit is resting on its stop
+static_assert(kN <= 32, "RunSummary::final_joints_at_stop has a bit per joint");
 
 void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRecord>& rec) {
   const double dt = 1e-3;

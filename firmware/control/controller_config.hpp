@@ -64,7 +64,7 @@ struct QpSettings {
 // the world's). The posture alone does not bring the pelvis up: in the closed chain of feet,
 // arms and bar its joint-space torques cancel (docs/simulation.md).
 struct BaseOrientationTask {
-  bool enabled = false;
+  bool enabled = true;
   double weight = 3.0;          // per (rad/s^2)^2, against the momentum rows' N^2 and (N m)^2
   double stiffness_1_s2 = 5.0;  // slow, overdamped: it corrects a lean over seconds
   double damping_1_s = 15.0;
@@ -79,7 +79,7 @@ struct BaseOrientationTask {
 // internal forces, and the robot stood twisted 16-32 degrees at torso and hips, its chest on
 // the torso's back stop (docs/simulation.md, eleventh session).
 struct StandingPostureTask {
-  bool enabled = false;
+  bool enabled = true;
   double weight = 1.0;           // per (N m)^2, as the momentum rows' N^2 and (N m)^2
   double stiffness_1_s2 = 10.0;  // a correction over about a second
   double damping_1_s = 6.3246;   // 2 sqrt(stiffness): critical
@@ -113,9 +113,9 @@ struct ControllerConfig {
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
   SensorLimits sensor_limits{};
   // The standing tasks: these three act only in the final state once its CoM move has ended.
-  // Off by default, as a set (`--standing-tasks`): with them the robustness table's runs stand
-  // in 5 of 11, without them in none, but the one with the plant's solver at 100 iterations
-  // falls (docs/simulation.md).
+  // On by default, as a set (off: `--no-standing-tasks`): with them the robustness table's
+  // runs stand in 5 of 11, without them in none, but the one with the plant's solver at 100
+  // iterations falls, where without them it holds (docs/simulation.md).
   MomentumObserverConfig momentum_observer{};
   BaseOrientationTask base_orientation{};
   StandingPostureTask standing_posture{};

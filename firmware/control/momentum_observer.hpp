@@ -16,7 +16,7 @@
 namespace pact::firmware {
 
 struct MomentumObserverConfig {
-  bool enabled = false;
+  bool enabled = true;
   double time_constant_s = 1.0;  // slower than the task (its CoM loop settles in about 0.3 s)
 };
 

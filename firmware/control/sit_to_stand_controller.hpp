@@ -126,7 +126,7 @@ class SitToStandController {
   }
 
   std::uint32_t faults() const noexcept { return faults_; }
-  // Ticks on the feet whose QP ended infeasible or unfinished (its last iterate was used).
+  // Ticks on the feet whose QP ended infeasible or unfinished (the last optimal torque was held).
   std::uint64_t qp_failures() const noexcept { return qp_failures_; }
   const SitToStand& state_machine() const noexcept { return machine_; }
   const typename ModelR::Data& robot_data() const noexcept { return dR_; }
@@ -277,10 +277,17 @@ class SitToStandController {
     }
     add_joint_range_limits(s);
     const auto result = qp_.solve(P, q, tau, config_.qp.max_iterations);
-    // An infeasible or unfinished QP leaves its last (dual feasible) iterate; the torque
-    // limits are then enforced by the caller's clipping. Counted, not a fault: contact limits
-    // can be briefly infeasible while a foot loads.
-    if (result.status != Qp::Status::kOptimal) ++qp_failures_;
+    // An infeasible or unfinished QP leaves its last iterate, which is dual feasible but can be
+    // far outside every bound (10^5 N m, seen with a coarse plant): clipped, it is a bang-bang
+    // command that throws the robot off its feet. The last optimal torque is held instead.
+    // Counted, not a fault: contact limits can be briefly infeasible while a foot loads.
+    if (result.status == Qp::Status::kOptimal) {
+      qp_last_tau_ = tau;
+      qp_last_valid_ = true;
+    } else {
+      ++qp_failures_;
+      if (qp_last_valid_) tau = qp_last_tau_;
+    }
     for (int j = 0; j < kNR; ++j) {
       if (std::abs(tau(j)) >= torque_limit_(j) - 1e-9) limited_ |= 1u << j;  // at a bound
     }
@@ -520,6 +527,7 @@ class SitToStandController {
     contacts_.add_robot_environment(static_cast<int>(feet ? FR::l_sole : FR::l_upper_leg_contact));
     contacts_.add_robot_environment(static_cast<int>(feet ? FR::r_sole : FR::r_upper_leg_contact));
     robot_contacts_ = which;
+    qp_last_valid_ = false;  // a torque held from other contacts would be stale
   }
 
   // sum over the hands of J_hand^T w: the measured pull of the bar as a generalized force on R.
@@ -706,6 +714,8 @@ class SitToStandController {
   Eigen::Matrix<double, 6, kNR> qp_base_H_;  // dnu_base = H_base tau + a0_base
   Vector6 qp_base_a0_;
   std::uint64_t qp_failures_ = 0;
+  JointsR qp_last_tau_ = JointsR::Zero();  // the last optimal solve's torque, held on a failure
+  bool qp_last_valid_ = false;
   double last_time_s_ = 0.0;
 };
 

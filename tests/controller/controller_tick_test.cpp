@@ -283,6 +283,37 @@ TEST(ControllerTickGuard, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
   EXPECT_GT(limited, 0) << "the guard was active, not merely unneeded";
 }
 
+// An unfinished QP's last iterate can lie far outside every bound; the controller holds the
+// last optimal torque instead. With the iteration cap cut, some solves on the feet finish and
+// some do not: each tick whose solve failed repeats the tick before's command exactly.
+TEST(ControllerTickQp, AFailedSolveHoldsTheLastOptimalTorque) {
+  pact::firmware::ControllerConfig config;
+  config.qp.max_iterations = 3;  // 121 of 499 ticks on the feet fail after a solve
+  auto controller = std::make_unique<Controller>(config);
+  ASSERT_TRUE(controller->init(seated_frame(0.0)));
+  Commands cmd;
+  TickStatus status;
+  std::array<double, Model::kNumJoints> previous{};
+  std::uint64_t failures = 0;
+  int held = 0, solved = 0;
+  bool have_previous = false;
+  const int checked = run_onto_the_feet(*controller, cmd, status, [&] {
+    const bool failed = controller->qp_failures() > failures;
+    failures = controller->qp_failures();
+    if (failed && have_previous) {
+      ++held;
+      for (int j = 0; j < Model::kNumJoints; ++j)
+        EXPECT_EQ(cmd.joints[j].setpoint, previous[j]) << Model::kJointNames[j];
+    }
+    if (!failed) ++solved;
+    have_previous = !failed || have_previous;
+    for (int j = 0; j < Model::kNumJoints; ++j) previous[j] = cmd.joints[j].setpoint;
+  });
+  ASSERT_GE(checked, 0) << "a fault on the way onto the feet";
+  EXPECT_GT(held, 0) << "no solve failed: the cap is not low enough to test the hold";
+  EXPECT_GT(solved, 0) << "no solve finished";
+}
+
 // Standing (state 4 once its CoM move has ended) the momentum observer, the base-orientation
 // task and the standing posture task act, and nothing else changes: until then the commands are
 // those of a controller without them, bit for bit. The synthetic frame never moves, so the sensors'
@@ -290,12 +321,12 @@ TEST(ControllerTickGuard, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
 // from what the model predicts: the observer's estimate must grow from zero.
 TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) {
   using pact::firmware::SitToStandState;
-  pact::firmware::ControllerConfig with;
-  with.momentum_observer.enabled = true;
-  with.base_orientation.enabled = true;
-  with.standing_posture.enabled = true;
-  auto a = std::make_unique<Controller>(with);
-  auto b = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
+  pact::firmware::ControllerConfig without;
+  without.momentum_observer.enabled = false;
+  without.base_orientation.enabled = false;
+  without.standing_posture.enabled = false;
+  auto a = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
+  auto b = std::make_unique<Controller>(without);
   ASSERT_TRUE(a->init(seated_frame(0.0)));
   ASSERT_TRUE(b->init(seated_frame(0.0)));
   Commands cmd_b;

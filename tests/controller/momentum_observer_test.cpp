@@ -42,7 +42,9 @@ TEST(MomentumObserver, FindsAConstantModelErrorAtItsTimeConstant) {
 }
 
 TEST(MomentumObserver, OffOrWithoutAPredictionItEstimatesNothing) {
-  MomentumObserver off(MomentumObserverConfig{});
+  MomentumObserverConfig disabled;
+  disabled.enabled = false;
+  MomentumObserver off(disabled);
   off.set_prediction(Vector6::Zero());
   off.update(Vector6::Constant(10.0), 0.001);
   EXPECT_EQ(off.bias(), Vector6::Zero());

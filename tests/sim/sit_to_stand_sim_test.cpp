@@ -1,11 +1,10 @@
 // The firmware's controller on the simulated plant, through the HAL, in lockstep. What holds
 // today: seated balancing with the bar held (also with model and sensor errors), state 1
 // ending after 3 s while the partner pulls (on a noisy sample, not on the mean pull, see
-// below), the robot leaving the seat, reaching state 4,
-// raising its CoM to the lift's height and staying up; with the standing tasks, the full
-// stand-up of the nominal run. With the defaults the pelvis stays 20 degrees back, and with the
-// standing tasks under mass error and noise the robot falls (docs/simulation.md): those
-// criteria are written down in disabled tests.
+// below), the robot leaving the seat, reaching state 4, raising its CoM to the lift's height
+// and staying up (also without the standing tasks), and the full stand-up of the nominal run,
+// of mass-error seed 6 and of seed 7 with sensor noise. Seeds 1-5 do not stand yet
+// (docs/simulation.md); state 1 ending on the mean pull is written down in a disabled test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -168,15 +167,19 @@ void expect_up_and_holding(const RunSummary& r) {
   EXPECT_LE(r.max_torque_over_limit_Nm, 0.0);
 }
 
-TEST(SitToStandSim, WithHelpTheCoMReachesTheLiftHeightAndStaysThere) {
+// The law without the standing tasks (they act only once up): it gets there and holds, its
+// pelvis 13.7 degrees back at 20 s.
+TEST(SitToStandSim, WithoutTheStandingTasksTheCoMReachesTheLiftHeightAndStaysThere) {
   RunOptions o = run_for(14.0);
+  o.experiment.standing_tasks = false;
   expect_up_and_holding(pact::demo::run_sit_to_stand(o));
 }
 
 // With the scene's mass-error seed (7). Without the standing tasks it holds for all 7 seeds
 // (`pact_demo --robustness`, docs/simulation.md).
-TEST(SitToStandSim, WithFivePercentMassErrorAndNoiseItReachesTheLiftHeightToo) {
+TEST(SitToStandSim, WithoutTheStandingTasksMassErrorAndNoiseReachTheLiftHeightToo) {
   RunOptions o = run_for(14.0);
+  o.experiment.standing_tasks = false;
   o.experiment.robot_mass_error = 0.05;
   o.experiment.sensor_noise = true;
   expect_up_and_holding(pact::demo::run_sit_to_stand(o));
@@ -196,39 +199,29 @@ void expect_stood_up(const RunSummary& r) {
 }
 
 // With the standing tasks (the momentum observer, the base-orientation task and the standing
-// posture task, after the lift) the nominal run stands: 6.0 degrees of tilt at 20 s, the CoM
-// within 4.2 mm of its reference. So do mass-error seeds 6 and 7, alone and seed 7 with sensor
-// noise (`pact_demo --robustness`, docs/simulation.md: seeds 2 and 3 end upright but with a
-// leg against the chair, 1, 4 and 5 16-18 degrees from upright).
-TEST(SitToStandSim, WithTheStandingTasksItStandsUpWithinTwentySeconds) {
-  RunOptions o = run_for(20.0);
-  o.experiment.standing_tasks = true;
-  expect_stood_up(pact::demo::run_sit_to_stand(o));
+// posture task, after the lift; on by default) the nominal run stands: 6.0 degrees of tilt at
+// 20 s, the CoM within 4.2 mm of its reference. So do mass-error seeds 6 and 7, alone and seed
+// 7 with sensor noise (`pact_demo --robustness`, docs/simulation.md: seeds 2 and 3 end upright
+// but with a leg against the chair, 1, 4 and 5 16-18 degrees from upright).
+TEST(SitToStandSim, StandsUpWithHelpWithinTwentySeconds) {
+  expect_stood_up(pact::demo::run_sit_to_stand(run_for(20.0)));
 }
 
-RunOptions standing_tasks_with_mass_error_seed(unsigned seed) {
+RunOptions with_mass_error_seed(unsigned seed) {
   RunOptions o = run_for(20.0);
-  o.experiment.standing_tasks = true;
   o.experiment.robot_mass_error = 0.05;
   o.experiment.robot_mass_error_seed = seed;
   return o;
 }
 
-TEST(SitToStandSim, WithTheStandingTasksAndMassErrorSeedSixItStandsUp) {
-  expect_stood_up(pact::demo::run_sit_to_stand(standing_tasks_with_mass_error_seed(6)));
+TEST(SitToStandSim, WithMassErrorSeedSixItStandsUp) {
+  expect_stood_up(pact::demo::run_sit_to_stand(with_mass_error_seed(6)));
 }
 
 // The case: 5 % error on every link mass and the sensors' noise on, together.
-TEST(SitToStandSim, WithTheStandingTasksFivePercentMassErrorAndNoiseItStandsUpToo) {
-  RunOptions o = standing_tasks_with_mass_error_seed(7);
+TEST(SitToStandSim, WithFivePercentMassErrorAndNoiseItStandsUpToo) {
+  RunOptions o = with_mass_error_seed(7);
   o.experiment.sensor_noise = true;
-  expect_stood_up(pact::demo::run_sit_to_stand(o));
-}
-
-// Not yet: without the standing tasks the pelvis stays 13.7-16.2 degrees back; the bound is
-// 10. Disabled rather than loosened.
-TEST(SitToStandSim, DISABLED_StandsUpWithHelpWithinTwentySeconds) {
-  RunOptions o = run_for(20.0);
   expect_stood_up(pact::demo::run_sit_to_stand(o));
 }
 

@@ -37,12 +37,12 @@ set(helpers "")
 foreach(h IN LISTS pact_vcan_helpers)
   list(APPEND helpers --with "$<TARGET_FILE:${h}>")
 endforeach()
-# The VM's own deadline below ctest's, so that a slow VM says so: the whole set took 474 s on
-# this 2-core machine.
+# The VM's own deadline below ctest's, so that a slow VM says so: the whole set took 474-498 s
+# on this 2-core machine with a core to itself; tools/pact test runs it beside a build.
 add_test(NAME vcan.socketcan_in_vm_or_native
-  COMMAND env PACT_VCAN_VM_TIMEOUT=840 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan_tests.sh
+  COMMAND env PACT_VCAN_VM_TIMEOUT=1500 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan_tests.sh
           --cache ${CMAKE_BINARY_DIR}/vm-cache ${helpers} ${files})
-set_tests_properties(vcan.socketcan_in_vm_or_native PROPERTIES LABELS vcan TIMEOUT 900)
+set_tests_properties(vcan.socketcan_in_vm_or_native PROPERTIES LABELS vcan TIMEOUT 1600)
 if(TARGET sit_to_stand_over_can_test)
   add_test(NAME hil.sit_to_stand_over_vcan
     COMMAND env PACT_VCAN_VM_TIMEOUT=3300 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan_tests.sh

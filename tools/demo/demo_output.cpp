@@ -124,6 +124,10 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
   std::printf(
       "  slip: thighs on the chair (states 1-2) up to %.3f m/s, feet (3-4) up to %.3f m/s\n",
       r.max_seat_slip_m_s, r.max_foot_slip_m_s);
+  if (r.qp_failures != 0) {
+    std::printf("  QP on the feet: %llu ticks infeasible or unfinished (the last torque held)\n",
+                static_cast<unsigned long long>(r.qp_failures));
+  }
   if (r.faults != 0) {
     std::printf("  safe state from %.3f s, fault bits 0x%x:", r.first_fault_s, r.faults);
     for (int b = 0; b < firmware::kNumFaultBits; ++b) {

@@ -1,7 +1,7 @@
 // pact_demo: the two-robot sit-to-stand in simulation (see tools/pact demo).
 //   pact_demo [--out DIR] [--mode partner_aware|cancel|robot_only]
 //             [--partner helping|passive|opposing] [--duration S] [--mass-error F] [--mass-seed N]
-//             [--noise] [--delay] [--no-bar] [--standing-tasks] [--solver-iterations N]
+//             [--noise] [--delay] [--no-bar] [--no-standing-tasks] [--solver-iterations N]
 //             [--compare | --robustness]
 #include <cstdio>
 #include <cstdlib>
@@ -13,12 +13,13 @@
 namespace {
 
 int usage(const char* why) {
-  std::fprintf(why ? stderr : stdout,
-               "%s%susage: pact_demo [--out DIR] [--mode partner_aware|cancel|"
-               "robot_only] [--partner helping|passive|opposing] [--duration S] "
-               "[--mass-error F] [--mass-seed N] [--noise] [--delay] [--no-bar] [--standing-tasks] "
-               "[--solver-iterations N] [--compare | --robustness]\n",
-               why ? "pact_demo: " : "", why ? (std::string(why) + "\n").c_str() : "");
+  std::fprintf(
+      why ? stderr : stdout,
+      "%s%susage: pact_demo [--out DIR] [--mode partner_aware|cancel|"
+      "robot_only] [--partner helping|passive|opposing] [--duration S] "
+      "[--mass-error F] [--mass-seed N] [--noise] [--delay] [--no-bar] [--no-standing-tasks] "
+      "[--solver-iterations N] [--compare | --robustness]\n",
+      why ? "pact_demo: " : "", why ? (std::string(why) + "\n").c_str() : "");
   return why ? 2 : 0;
 }
 
@@ -74,8 +75,10 @@ int main(int argc, char** argv) {
       o.experiment.sensor_noise = true;
     } else if (a == "--delay") {
       o.experiment.one_tick_delay = true;
-    } else if (a == "--standing-tasks") {
+    } else if (a == "--standing-tasks") {  // the default; kept for older command lines
       o.experiment.standing_tasks = true;
+    } else if (a == "--no-standing-tasks") {
+      o.experiment.standing_tasks = false;
     } else if (a == "--no-bar") {
       o.experiment.bar = false;
     } else if (a == "--compare") {

@@ -54,7 +54,7 @@ int run_robustness(const RunOptions& base) {
               "deg", "mm", "only", "s", "N");
   int stood = 0, lifted = 0, runs = 0;
   double threshold_N = 0.0, filter_s = 0.0;  // the state machine's, the same in every run
-  for (bool tasks : {false, true}) {
+  for (bool tasks : {true, false}) {
     for (const RobustnessCase& c : cases) {
       RunOptions o = base;
       o.experiment.mode = firmware::ControlMode::kPartnerAware;

@@ -20,7 +20,7 @@ struct ExperimentOptions {
   bool one_tick_delay = false;
   bool bar = true;
   // The controller's standing tasks (momentum observer and base orientation) after the lift.
-  bool standing_tasks = false;
+  bool standing_tasks = true;
   // The plant's QuickStep iterations per substep (0: PlantConfig's default). More iterations
   // solve the contact and weld forces more exactly: the run should not depend on it.
   int plant_solver_iterations = 0;

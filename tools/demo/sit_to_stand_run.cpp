@@ -277,6 +277,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.real_time_factor = summary.wall_time_s > 0.0 ? o.duration_s / summary.wall_time_s : 0.0;
+  summary.qp_failures = controller->qp_failures();
   summarize(plant, summary, records);
   if (o.keep_records) summary.records = std::move(records);
   return summary;

@@ -84,6 +84,7 @@ struct RunSummary {
   double max_foot_slip_m_s = 0.0;  // from state 3 on
   double max_seat_slip_m_s = 0.0;  // thighs on the chair, states 1-2, after 0.5 s
   std::uint32_t faults = 0;        // latched at the end
+  std::uint64_t qp_failures = 0;   // ticks on the feet whose QP failed (last torque held)
   double first_fault_s = -1.0;     // when the safe state was entered, -1 if never
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;

@@ -42,7 +42,7 @@ struct RuntimeConfig {
   std::uint32_t max_consecutive_overruns = 10;  // 0: overruns are counted, never a fault
   RealtimeSettings realtime;
   std::string controller_mode = "partner_aware";  // or cancel, robot_only (allowed at init)
-  bool standing_tasks = false;  // the observer, base-orientation and posture tasks after the lift
+  bool standing_tasks = true;  // the observer, base-orientation and posture tasks after the lift
   // The state machine's force filter time constant (s); < 0: the experiment's (0, single
   // samples, built with the simulation; the firmware's 50 ms without it).
   double force_filter_s = -1.0;

@@ -13,8 +13,13 @@ function(pact_add_model target folder name)
   target_link_libraries(${target} PUBLIC Eigen3::Eigen PRIVATE pact_firmware_flags)
   # The generated code is straight-line arithmetic; -O3 pays off even in Debug builds' tests.
   # Its debug information is of little use and makes sanitizer builds crawl (variable tracking
-  # of thousand-line functions), so it has none.
-  target_compile_options(${target} PRIVATE -O3 -g0)
+  # of thousand-line functions), so it has none. Instrumented by AddressSanitizer, -O3 on those
+  # functions took the sanitizer build's factorization file 5.5 minutes to compile, -O1 2.4.
+  if(PACT_SANITIZE)
+    target_compile_options(${target} PRIVATE -O1 -g0)
+  else()
+    target_compile_options(${target} PRIVATE -O3 -g0)
+  endif()
 endfunction()
 
 # Every folder under model/ is a generated model (tools/pact codegen writes them):

@@ -203,8 +203,12 @@ TEST(Plant, TheSeatedRobotStartsOnTheChairWithoutADrop) {
     }
     if (k == 0) first_feet_N = feet;
     if (k == 0) {
-      EXPECT_GT(plant.contacts(Agent::kRobot).chair_normal_force_N, 0.3 * weight_N)
+      const auto c = plant.contacts(Agent::kRobot);
+      EXPECT_GT(c.chair_normal_force_N, 0.3 * weight_N)
           << "the chair carries the robot from the first step";
+      // The whole force's magnitude: at least its vertical part, and on a flat seat not much more.
+      EXPECT_GE(c.chair_force_N, c.chair_normal_force_N - 1e-9);
+      EXPECT_LT(c.chair_force_N, 1.2 * c.chair_normal_force_N);
     }
   }
   EXPECT_LT(first_feet_N, 0.3 * weight_N) << "no impact on the feet";

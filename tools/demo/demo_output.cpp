@@ -34,7 +34,7 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (int j = 0; j < kN; ++j)
       std::fprintf(f, ",q_%s_%s_rad", agent, model::pact_icub::kJointNames[j]);
   }
-  std::fprintf(f, ",l_hand_fz_N,r_hand_fz_N\n");
+  std::fprintf(f, ",l_hand_fz_N,r_hand_fz_N,chair_force_N\n");
   for (const TickRecord& t : run.records) {
     std::fprintf(f, "%.3f,%d,%u", t.time_s, t.state, t.faults);
     for (double v : t.com_m) std::fprintf(f, ",%.6f", v);
@@ -52,7 +52,8 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_torque_Nm[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.robot_position_rad[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_position_rad[j]);
-    std::fprintf(f, ",%.4f,%.4f\n", t.hand_force_z_N[0], t.hand_force_z_N[1]);
+    std::fprintf(f, ",%.4f,%.4f,%.4f\n", t.hand_force_z_N[0], t.hand_force_z_N[1],
+                 t.chair_force_total_N);
   }
   return std::fclose(f) == 0;
 }
@@ -118,9 +119,10 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
               100.0 * r.alpha_negative_fraction_23, r.V_decay_rate_23_1_s);
   std::printf(
       "  peak hand x-force %.1f N; at the end %d ground contacts (%d on the soles), %d on the "
-      "chair: %s\n",
+      "chair (%.1f N): %s\n",
       r.peak_hand_force_N, r.final_ground_contacts, r.final_ground_contacts_feet,
-      r.final_chair_contacts, r.final_feet_only ? "feet only" : "NOT feet only");
+      r.final_chair_contacts, r.final_chair_force_N,
+      r.final_feet_only ? "feet only" : "NOT feet only");
   std::printf(
       "  slip: thighs on the chair (states 1-2) up to %.3f m/s, feet (3-4) up to %.3f m/s\n",
       r.max_seat_slip_m_s, r.max_foot_slip_m_s);

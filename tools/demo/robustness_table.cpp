@@ -29,11 +29,11 @@ void print_case(const RobustnessCase& c, bool tasks, const RunSummary& r) {
     if (e.state == 2) lean_s = e.time_s;
   }
   std::printf(
-      "%-24s %-5s %-5s %8s %8.1f %6.1f %6.1f %9.1f %-5s %7.2f %6.1f %6.1f\n", c.name.c_str(),
+      "%-24s %-5s %-5s %8s %8.1f %6.1f %6.1f %9.1f %-5s %6.1f %7.2f %6.1f %6.1f\n", c.name.c_str(),
       tasks ? "on" : "off", stood, fell, r.final_base_tilt_rad * 180.0 / M_PI,
       r.final_torso_pitch_rad * 180.0 / M_PI, r.final_twist_rad * 180.0 / M_PI,
       1e3 * (r.final_com_height_m - r.final_com_height_ref_m), r.final_feet_only ? "yes" : "no",
-      lean_s, r.pull_before_lean_N[0], r.pull_before_lean_N[1]);
+      r.final_chair_force_N, lean_s, r.pull_before_lean_N[0], r.pull_before_lean_N[1]);
   std::fflush(stdout);
 }
 
@@ -48,10 +48,11 @@ int run_robustness(const RunOptions& base) {
   cases.push_back({"mass 5 % seed 7 + noise", 0.05, 7, true, 0});
   cases.push_back({"solver 100 iterations", 0.0, 7, false, 100});
 
-  std::printf("%-24s %-5s %-5s %8s %8s %6s %6s %9s %-5s %7s %13s\n", "case", "tasks", "stood",
-              "fault_at", "tilt", "torso", "twist", "CoM_err", "feet", "state2", "pull_L/R");
-  std::printf("%-24s %-5s %-5s %8s %8s %6s %6s %9s %-5s %7s %13s\n", "", "", "", "s", "deg", "deg",
-              "deg", "mm", "only", "s", "N");
+  std::printf("%-24s %-5s %-5s %8s %8s %6s %6s %9s %-5s %6s %7s %13s\n", "case", "tasks", "stood",
+              "fault_at", "tilt", "torso", "twist", "CoM_err", "feet", "chair", "state2",
+              "pull_L/R");
+  std::printf("%-24s %-5s %-5s %8s %8s %6s %6s %9s %-5s %6s %7s %13s\n", "", "", "", "s", "deg",
+              "deg", "deg", "mm", "only", "N", "s", "N");
   int stood = 0, lifted = 0, runs = 0;
   double threshold_N = 0.0, filter_s = 0.0;  // the state machine's, the same in every run
   for (bool tasks : {true, false}) {
@@ -80,7 +81,8 @@ int run_robustness(const RunOptions& base) {
       "stood up in %d of %d runs, at the lift height (CoM within 2 cm, no fault) in %d.\n"
       "stood: yes = upright (tilt < 10 deg) on its feet alone at the lift height; lift = at "
       "the height but not upright or not on its feet alone. torso: its pitch joint (< 0: bent "
-      "back; the stop is -20 deg); twist: the largest torso or hip yaw.\n"
+      "back; the stop is -20 deg); twist: the largest torso or hip yaw; chair: the force of "
+      "any chair contact at the end (a leg against its front face).\n"
       "pull_L/R: each hand's 50 ms mean pull before state 2 (the threshold is %.1f N on %s).\n",
       stood, runs, lifted, threshold_N, threshold_basis(filter_s, buf));
   return 0;

@@ -119,6 +119,9 @@ struct ControllerConfig {
   MomentumObserverConfig momentum_observer{};
   BaseOrientationTask base_orientation{};
   StandingPostureTask standing_posture{};
+  // The pelvis and posture tasks' weights rise linearly over this long once standing (0: at
+  // once). 0.5, 1 and 2 s each stood 6 of the 11 runs, at once 5 (docs/simulation.md).
+  double standing_tasks_ramp_s = 1.0;
   // Once standing, the arms' postural weight in the QP times this (1: as the other joints).
   // At 1 the QP held 17-20 N m on each shoulder roll, squeezing the bar: in the coupled model
   // (two hand-to-hand welds, not one rigid bar) that squeeze moves the robot, in the plant it

@@ -19,6 +19,7 @@
 #include "control/momentum_task.hpp"
 #include "control/partner_aware_law.hpp"
 #include "control/sensor_check.hpp"
+#include "control/standing_ramp.hpp"
 #include "control/tick_status.hpp"
 #include "estimation/base_estimator.hpp"
 #include "pact/hal/command_frame.hpp"
@@ -161,6 +162,9 @@ class SitToStandController {
     coupled_.set_partner_torques(tau_H);
     coupled_.robot_momentum_task(A, b_H, c);
     standing_ = standing_after_lift(s.time_s);
+    standing_ramp_ =
+        standing_ ? standing_task_ramp(s.time_s - standing_start_s(), config_.standing_tasks_ramp_s)
+                  : 0.0;
     if (standing_ && config_.momentum_observer.enabled) {
       observer_.update(measured_momentum_rate_now(s), dt_s);
       observer_bias_ = observer_.bias();
@@ -305,8 +309,9 @@ class SitToStandController {
     for (int k = g.roll ? 0 : 1; k < 2; ++k) {
       const JointsR h = qp_base_H_.row(3 + k).transpose();
       const double target = -g.stiffness_1_s2 * angle_rad[k] - g.damping_1_s * omega(k);
-      P.noalias() += g.weight * h * h.transpose();
-      q.noalias() += g.weight * (qp_base_a0_(3 + k) - target) * h;
+      const double w = standing_ramp_ * g.weight;
+      P.noalias() += w * h * h.transpose();
+      q.noalias() += w * (qp_base_a0_(3 + k) - target) * h;
     }
   }
 
@@ -321,7 +326,7 @@ class SitToStandController {
       const double target =
           g.stiffness_1_s2 * (posture(j) - x.position_rad) - g.damping_1_s * x.velocity_rad_s;
       const double inertia = dR_.mass_matrix(6 + j, 6 + j);
-      const double w = g.weight * inertia * inertia;
+      const double w = standing_ramp_ * g.weight * inertia * inertia;
       const JointsR h = qp_H_.row(j).transpose();
       P.noalias() += w * h * h.transpose();
       q.noalias() += w * (qp_a0_(j) - target) * h;
@@ -329,9 +334,11 @@ class SitToStandController {
   }
 
   // Standing: the final state, once its CoM move has ended.
+  double standing_start_s() const noexcept {
+    return machine_.state_entry_time_s() + machine_.parameters().com_duration_s;
+  }
   bool standing_after_lift(double t_s) const noexcept {
-    return machine_.state() == SitToStandState::kLift &&
-           t_s >= machine_.state_entry_time_s() + machine_.parameters().com_duration_s;
+    return machine_.state() == SitToStandState::kLift && t_s >= standing_start_s();
   }
 
   // The momentum rate the robot's wrench sensors measure (hands, soles, upper legs) and gravity.
@@ -688,6 +695,7 @@ class SitToStandController {
   MomentumObserver observer_;
   Vector6 observer_bias_ = Vector6::Zero();  // the observer's estimate, as added to c this tick
   bool standing_ = false;                    // standing_after_lift, this tick
+  double standing_ramp_ = 0.0;               // standing_task_ramp, this tick
   MinJerk<3> com_reference_;
   BaseEstimator<ModelR> robot_estimator_;
   BaseEstimator<ModelH> partner_estimator_;

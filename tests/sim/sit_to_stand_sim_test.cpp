@@ -3,7 +3,7 @@
 // ending after 3 s while the partner pulls (on a noisy sample, not on the mean pull, see
 // below), the robot leaving the seat, reaching state 4, raising its CoM to the lift's height
 // and staying up (also without the standing tasks), and the full stand-up of the nominal run,
-// of mass-error seed 6 and of seed 7 with sensor noise. Seeds 1-5 do not stand yet
+// of mass-error seed 6 and of seed 7 with sensor noise. Seeds 1, 3, 4 and 5 do not stand yet
 // (docs/simulation.md); state 1 ending on the mean pull is written down in a disabled test.
 #include <gtest/gtest.h>
 
@@ -199,9 +199,9 @@ void expect_stood_up(const RunSummary& r) {
 }
 
 // With the standing tasks (the momentum observer, the base-orientation task and the standing
-// posture task, after the lift; on by default) the nominal run stands: 6.0 degrees of tilt at
-// 20 s, the CoM within 4.2 mm of its reference. So do mass-error seeds 6 and 7, alone and seed
-// 7 with sensor noise (`pact_demo --robustness`, docs/simulation.md: seeds 2 and 3 end upright
+// posture task, after the lift; on by default) the nominal run stands: 4.8 degrees of tilt at
+// 20 s, the CoM within 4.0 mm of its reference. So do mass-error seeds 2, 6 and 7, alone and
+// seed 7 with sensor noise (`pact_demo --robustness`, docs/simulation.md: seed 3 ends upright
 // but with a leg against the chair, 1, 4 and 5 16-18 degrees from upright).
 TEST(SitToStandSim, StandsUpWithHelpWithinTwentySeconds) {
   expect_stood_up(pact::demo::run_sit_to_stand(run_for(20.0)));

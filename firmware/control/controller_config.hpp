@@ -114,7 +114,7 @@ struct ControllerConfig {
   SensorLimits sensor_limits{};
   // The standing tasks: these three act only in the final state once its CoM move has ended.
   // On by default, as a set (off: `--no-standing-tasks`): with them the robustness table's
-  // runs stand in 5 of 11, without them in none, but the one with the plant's solver at 100
+  // runs stand in 6 of 11, without them in none, but the one with the plant's solver at 100
   // iterations falls, where without them it holds (docs/simulation.md).
   MomentumObserverConfig momentum_observer{};
   BaseOrientationTask base_orientation{};

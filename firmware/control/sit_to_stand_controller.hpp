@@ -282,9 +282,10 @@ class SitToStandController {
     add_joint_range_limits(s);
     const auto result = qp_.solve(P, q, tau, config_.qp.max_iterations);
     // An infeasible or unfinished QP leaves its last iterate, which is dual feasible but can be
-    // far outside every bound (10^5 N m, seen with a coarse plant): clipped, it is a bang-bang
-    // command that throws the robot off its feet. The last optimal torque is held instead.
-    // Counted, not a fault: contact limits can be briefly infeasible while a foot loads.
+    // far outside every bound (10^5 N m, seen with the plant at 100 solver iterations):
+    // clipped, it is a bang-bang command that throws the robot off its feet. The last optimal
+    // torque is held instead. Counted, not a fault: contact limits can be briefly infeasible
+    // while a foot loads.
     if (result.status == Qp::Status::kOptimal) {
       qp_last_tau_ = tau;
       qp_last_valid_ = true;

@@ -99,7 +99,7 @@ void Plant::Impl::accumulate_wrenches(bool last_substep) noexcept {
   }
   if (last_substep) {
     for (std::size_t a = 0; a < agents.size(); ++a)
-      agents[a].contact_summary.chair_force_N = chair_force[a].norm();
+      agents[a].contact_summary.chair_force_magnitude_N = chair_force[a].norm();
   }
   for (AgentSim& s : agents) {
     for (std::size_t w = 0; w < s.welds.size(); ++w) {

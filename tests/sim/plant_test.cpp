@@ -207,8 +207,8 @@ TEST(Plant, TheSeatedRobotStartsOnTheChairWithoutADrop) {
       EXPECT_GT(c.chair_normal_force_N, 0.3 * weight_N)
           << "the chair carries the robot from the first step";
       // The whole force's magnitude: at least its vertical part, and on a flat seat not much more.
-      EXPECT_GE(c.chair_force_N, c.chair_normal_force_N - 1e-9);
-      EXPECT_LT(c.chair_force_N, 1.2 * c.chair_normal_force_N);
+      EXPECT_GE(c.chair_force_magnitude_N, c.chair_normal_force_N - 1e-9);
+      EXPECT_LT(c.chair_force_magnitude_N, 1.2 * c.chair_normal_force_N);
     }
   }
   EXPECT_LT(first_feet_N, 0.3 * weight_N) << "no impact on the feet";

@@ -158,6 +158,6 @@ int main(int argc, char** argv) {
       "%d (on the feet %d), chair contacts %d (%.1f N)\n",
       std::acos(std::clamp(base.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI,
       plant.center_of_mass_m(sim::Agent::kRobot).z(), robot.ground_contacts,
-      robot.ground_contacts_feet, robot.chair_contacts, robot.chair_force_N);
+      robot.ground_contacts_feet, robot.chair_contacts, robot.chair_force_magnitude_N);
   return 0;
 }

@@ -53,7 +53,7 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.robot_position_rad[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_position_rad[j]);
     std::fprintf(f, ",%.4f,%.4f,%.4f\n", t.hand_force_z_N[0], t.hand_force_z_N[1],
-                 t.chair_force_total_N);
+                 t.chair_force_magnitude_N);
   }
   return std::fclose(f) == 0;
 }
@@ -121,7 +121,7 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
       "  peak hand x-force %.1f N; at the end %d ground contacts (%d on the soles), %d on the "
       "chair (%.1f N): %s\n",
       r.peak_hand_force_N, r.final_ground_contacts, r.final_ground_contacts_feet,
-      r.final_chair_contacts, r.final_chair_force_N,
+      r.final_chair_contacts, r.final_chair_force_magnitude_N,
       r.final_feet_only ? "feet only" : "NOT feet only");
   std::printf(
       "  slip: thighs on the chair (states 1-2) up to %.3f m/s, feet (3-4) up to %.3f m/s\n",

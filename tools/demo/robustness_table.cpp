@@ -33,7 +33,7 @@ void print_case(const RobustnessCase& c, bool tasks, const RunSummary& r) {
       tasks ? "on" : "off", stood, fell, r.final_base_tilt_rad * 180.0 / M_PI,
       r.final_torso_pitch_rad * 180.0 / M_PI, r.final_twist_rad * 180.0 / M_PI,
       1e3 * (r.final_com_height_m - r.final_com_height_ref_m), r.final_feet_only ? "yes" : "no",
-      r.final_chair_force_N, lean_s, r.pull_before_lean_N[0], r.pull_before_lean_N[1]);
+      r.final_chair_force_magnitude_N, lean_s, r.pull_before_lean_N[0], r.pull_before_lean_N[1]);
   std::fflush(stdout);
 }
 

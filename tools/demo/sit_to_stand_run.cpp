@@ -140,7 +140,7 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
     r.final_ground_contacts = c.ground_contacts;
     r.final_ground_contacts_feet = c.ground_contacts_feet;
     r.final_chair_contacts = c.chair_contacts;
-    r.final_chair_force_N = c.chair_force_N;
+    r.final_chair_force_magnitude_N = c.chair_force_magnitude_N;
     r.final_feet_only = c.ground_contacts > 0 && c.ground_contacts == c.ground_contacts_feet &&
                         c.chair_contacts == 0;
     r.at_lift_height =
@@ -253,7 +253,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     }
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
     t.chair_force_N = c.chair_normal_force_N;
-    t.chair_force_total_N = c.chair_force_N;
+    t.chair_force_magnitude_N = c.chair_force_magnitude_N;
     t.base_tilt_rad = tilt_of(plant.base_pose(sim::Agent::kRobot));
     t.sole_x_m =
         0.5 * (plant.frame_pose(sim::Agent::kRobot, frames[site_feet[0]]).translation().x() +

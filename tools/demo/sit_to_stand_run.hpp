@@ -38,8 +38,8 @@ struct TickRecord {
   std::array<double, 2> hand_force_z_N;        // and its world z-force (< 0: pulled down)
   std::array<double, 2> hand_force_x_model_N;  // as the controller's coupled model predicts it
   std::array<double, 2> foot_force_z_N;
-  double chair_force_N;        // world z (what the seat carries)
-  double chair_force_total_N;  // the magnitude (a leg against the chair's front face too)
+  double chair_force_N;            // world z (what the seat carries)
+  double chair_force_magnitude_N;  // the magnitude (a leg against the chair's front face too)
   double base_tilt_rad;
   double sole_x_m;               // true mean x of the two sole frames: where the support is
   std::array<double, 3> hand_m;  // true mean position of the robot's two hand frames (the bar)
@@ -82,12 +82,13 @@ struct RunSummary {
   int final_ground_contacts = 0;
   int final_ground_contacts_feet = 0;  // of those, on a sole
   int final_chair_contacts = 0;
-  double final_chair_force_N = 0.0;  // their force's magnitude (a leg against the front face)
-  double max_foot_slip_m_s = 0.0;    // from state 3 on
-  double max_seat_slip_m_s = 0.0;    // thighs on the chair, states 1-2, after 0.5 s
-  std::uint32_t faults = 0;          // latched at the end
-  std::uint64_t qp_failures = 0;     // ticks on the feet whose QP failed (last torque held)
-  double first_fault_s = -1.0;       // when the safe state was entered, -1 if never
+  // Their force's magnitude (a leg against the chair's front face too).
+  double final_chair_force_magnitude_N = 0.0;
+  double max_foot_slip_m_s = 0.0;  // from state 3 on
+  double max_seat_slip_m_s = 0.0;  // thighs on the chair, states 1-2, after 0.5 s
+  std::uint32_t faults = 0;        // latched at the end
+  std::uint64_t qp_failures = 0;   // ticks on the feet whose QP failed (last torque held)
+  double first_fault_s = -1.0;     // when the safe state was entered, -1 if never
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
   std::vector<TickRecord> records;

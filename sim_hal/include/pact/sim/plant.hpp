@@ -23,8 +23,9 @@ struct ContactSummary {
   int ground_contacts_feet = 0;  // of them, on a foot body
   int chair_contacts = 0;
   double chair_normal_force_N = 0.0;  // world z: what the seat carries
-  double chair_force_N = 0.0;  // magnitude of the chair's whole force (a leg on its front face too)
-  double max_slip_m_s = 0.0;   // fastest tangential velocity of a body at a ground contact
+  // The magnitude of the chair's whole force (a leg on its front face too).
+  double chair_force_magnitude_N = 0.0;
+  double max_slip_m_s = 0.0;        // fastest tangential velocity of a body at a ground contact
   double max_chair_slip_m_s = 0.0;  // the same at a chair contact
 };
 

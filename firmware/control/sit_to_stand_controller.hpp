@@ -2,6 +2,13 @@
 // and a status struct. Estimation, both agents' dynamics, the coupled contact model, the
 // sit-to-stand state machine, the momentum task and the partner-aware law, in that order.
 // Everything here runs in the tick unless marked "allowed at init": no allocation, no throw.
+//
+// This header declares the class; its members are defined in sit_to_stand_controller_impl.hpp.
+// The firmware library instantiates them once for the experiment's pair (pact_icub for both
+// agents, sit_to_stand_controller.cpp), so a file that uses that pair compiles only this
+// declaration: instantiated in each of eight files, the members cost 20-30 s of compile time
+// in each, several times that under the sanitizers. For another pair of models, include the
+// _impl header in one .cpp and instantiate the class there.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -42,73 +49,11 @@ class SitToStandController {
   using DofsR = Eigen::Matrix<double, ModelR::kNumDofs, 1>;
   using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-  explicit SitToStandController(const ControllerConfig& config) noexcept
-      : config_(config),
-        machine_(config.sit_to_stand),
-        task_(config.momentum),
-        observer_(config.momentum_observer) {
-    set_postural_gains();
-    // The task as in state 2: the angular-momentum rows (K_d, K_p, K_D) weighted, so that the
-    // trunk may lean.
-    lean_law_ = config_.law;
-    const double w = std::clamp(config_.lean_angular_weight, 0.0, 1.0);
-    lean_law_.K_d.template bottomRows<3>() *= w;
-    lean_law_.K_p.template bottomRows<3>() *= w;
-    lean_law_.K_D.template bottomRows<3>() *= w;
-    faults_ = kFaultNotInitialized;
-  }
+  explicit SitToStandController(const ControllerConfig& config) noexcept;
 
   // Anchors both agents' base estimates, makes the grasp, holds the CoM where it is. Call on
   // the first sensor frame, and through reset() after a fault.
-  bool init(const Sensors& s) noexcept {
-    faults_ = 0;
-    using FH = typename ModelH::FrameId;
-    using FR = typename ModelR::FrameId;
-    if (!estimate_ok(s, true)) return false;
-    robot_estimator_ = {};
-    partner_estimator_ = {};
-    if (!robot_estimator_.init(FR::l_upper_leg_contact, config_.robot_anchor_R,
-                               config_.robot_anchor_p_m) ||
-        !partner_estimator_.init(FH::l_sole, config_.partner_anchor_R,
-                                 config_.partner_anchor_p_m)) {
-      faults_ |= kFaultEstimator;
-      return false;
-    }
-    if (!estimate(s)) return false;
-    contacts_.clear();
-    contacts_.add_partner_environment(static_cast<int>(FH::l_sole));
-    contacts_.add_partner_environment(static_cast<int>(FH::r_sole));
-    if (config_.bar_held) {
-      const FH h_hands[2] = {FH::l_hand_contact, FH::r_hand_contact};
-      const FR r_hands[2] = {config_.facing ? FR::r_hand_contact : FR::l_hand_contact,
-                             config_.facing ? FR::l_hand_contact : FR::r_hand_contact};
-      // The two hand-to-hand welds, and with bar_rigid a third (the partner's first hand to
-      // the robot's other hand) that closes the loop a rigid bar makes. Without it the model
-      // routes the squeeze between the partner's own two hands through the robot's arms and
-      // torso: during the pull it predicts about 150 N up or down on each robot hand where the
-      // sensors measure 20 N. With it the seated prediction matches the sensors, but the
-      // controller tuned on the two welds does worse (docs/simulation.md), so it is off.
-      const int pairs = config_.bar_rigid ? 3 : 2;
-      for (int k = 0; k < pairs; ++k) {
-        const int hf = static_cast<int>(h_hands[k % 2]);
-        const int rf = static_cast<int>(r_hands[k == 2 ? 1 : k]);
-        contacts_.add_mutual(hf, rf, dH_.frame_rotation[hf], dH_.frame_position_m[hf],
-                             dR_.frame_position_m[rf]);
-      }
-    }
-    set_robot_contacts(RobotContacts::kUpperLegs);
-    machine_.reset(s.time_s);
-    com_reference_.hold(dR_.com_position_m);
-    task_.reset(ModelR::kTotalMass_kg, dR_.com_position_m, dR_.com_position_m);
-    observer_.reset();
-    observer_bias_.setZero();
-    JointsR measured;
-    for (int j = 0; j < kNR; ++j) measured(j) = s.robot.joints[j].position_rad;
-    posture_reference_.hold(measured);  // from where the robot is, so nothing jumps
-    set_posture(machine_.parameters().posture_rad, s.time_s);
-    last_time_s_ = s.time_s;
-    return true;
-  }
+  bool init(const Sensors& s) noexcept;
 
   // Clears latched faults and starts again from the measured state (allowed only on an
   // explicit operator request).
@@ -117,14 +62,7 @@ class SitToStandController {
   // A fault from outside the controller (e-stop, lost device, missed deadline): latched.
   void raise_fault(std::uint32_t bits) noexcept { faults_ |= bits; }
 
-  void tick(const Sensors& s, Commands& cmd, TickStatus& st) noexcept {
-    ++tick_count_;
-    const double dt_s = std::clamp(s.time_s - last_time_s_, 0.0, 10.0 * config_.period_s);
-    last_time_s_ = s.time_s;
-    if (faults_ == 0) control(s, dt_s, cmd);
-    if (faults_ != 0) safe_commands(cmd);
-    fill_status(s, cmd, st);
-  }
+  void tick(const Sensors& s, Commands& cmd, TickStatus& st) noexcept;
 
   std::uint32_t faults() const noexcept { return faults_; }
   // Ticks on the feet whose QP ended infeasible or unfinished (the last optimal torque was held).
@@ -136,115 +74,14 @@ class SitToStandController {
   const ContactSet& contacts() const noexcept { return contacts_; }
 
  private:
-  void control(const Sensors& s, double dt_s, Commands& cmd) noexcept {
-    if (!estimate_ok(s, true) || !estimate(s)) return;
-    step_state_machine(s);
-    const auto ref = com_reference_.sample(s.time_s);
-    task_.update(dt_s, dR_.centroidal_momentum, dR_.com_position_m, ref.position, ref.velocity,
-                 ref.acceleration);
-
-    // The coupled model: all contacts, or in robot-only mode R's own contacts with the
-    // measured hand wrenches as a known force.
-    JointsH tau_H;
-    for (int j = 0; j < kNH; ++j) tau_H(j) = s.partner.joints[j].torque_Nm;
-    if (config_.mode == ControlMode::kRobotOnly) {
-      ContactSet own;
-      for (int i = 0; i < contacts_.count(); ++i) {
-        if (contacts_[i].kind == ContactKind::kRobotEnvironment) own.add(contacts_[i]);
-      }
-      const DofsR known = measured_hand_force(s);
-      coupled_.update(own, dH_, dR_, &known);
-    } else {
-      coupled_.update(contacts_, dH_, dR_);
-    }
-    Eigen::Matrix<double, 6, kNR> A;
-    Vector6 b_H, c;
-    coupled_.set_partner_torques(tau_H);
-    coupled_.robot_momentum_task(A, b_H, c);
-    standing_ = standing_after_lift(s.time_s);
-    standing_ramp_ =
-        standing_ ? standing_task_ramp(s.time_s - standing_start_s(), config_.standing_tasks_ramp_s)
-                  : 0.0;
-    if (standing_ && config_.momentum_observer.enabled) {
-      observer_.update(measured_momentum_rate_now(s), dt_s);
-      observer_bias_ = observer_.bias();
-    } else {
-      observer_.reset();
-      observer_bias_.setZero();
-    }
-    c += observer_bias_;
-
-    // Postural torque for the null space: PD toward the state's posture plus gravity.
-    const JointsR posture = posture_reference_.sample(s.time_s).position;
-    JointsR tau_0;
-    for (int j = 0; j < kNR; ++j) {
-      const hal::JointSample& x = s.robot.joints[j];
-      const double kd =
-          2.0 * config_.postural.damping_ratio * std::sqrt(kp_(j) * dR_.mass_matrix(6 + j, 6 + j));
-      tau_0(j) = dR_.gravity_forces(6 + j) + kp_(j) * (posture(j) - x.position_rad) -
-                 kd * x.velocity_rad_s;
-    }
-    JointsR tau, weight_inv = JointsR::Ones();
-    if (config_.law.inertia_weighted && robot_contacts_ == RobotContacts::kUpperLegs) {
-      // Normalized to a mean of 1, so that the pseudo-inverse's damping keeps the scale it has
-      // unweighted (the joints' inertias are 1e-3 to 1 kg m^2: unscaled, lambda would swamp
-      // the task and leave a steady CoM error).
-      weight_inv = dR_.mass_matrix.diagonal().template tail<kNR>();
-      weight_inv *= static_cast<double>(kNR) / weight_inv.sum();
-    }
-    const bool leaning = machine_.state() == SitToStandState::kMoveComForward;
-    law_.compute(config_.mode, leaning ? lean_law_ : config_.law, A, b_H, c, task_.error(),
-                 task_.desired_rate(), task_.integral(), tau_0, weight_inv, tau, terms_);
-
-    JointsR limit = torque_limit_;
-    limited_ = 0;
-    if (config_.contact_qp && robot_contacts_ == RobotContacts::kFeet) {
-      solve_on_feet(s, posture, tau_0, weight_inv, tau);
-    } else {
-      if (config_.cop_guard && robot_contacts_ == RobotContacts::kFeet)
-        limit_ankles_to_cop(s, limit);
-      resolve_saturated(A, b_H, c, leaning, limit, tau_0, weight_inv, tau);
-    }
-    for (int j = 0; j < kNR; ++j) {
-      if (!std::isfinite(tau(j))) {
-        faults_ |= kFaultCommandNonFinite;
-        return;
-      }
-      const double limit_j = limit(j);
-      if (std::abs(tau(j)) > limit_j) {
-        tau(j) = std::copysign(limit_j, tau(j));
-        limited_ |= 1u << j;
-      }
-      cmd.joints[j] = {hal::JointMode::kTorque, tau(j), 0.0};
-    }
-    // The wrenches the commanded (saturated) torques produce, for the status.
-    coupled_.contact_wrenches(tau, wrenches_);
-    chi_rate_model_.noalias() = A * tau;
-    chi_rate_model_ += b_H + c;
-    observer_.set_prediction(chi_rate_model_ - observer_bias_);
-  }
+  void control(const Sensors& s, double dt_s, Commands& cmd) noexcept;
 
   // Saturation without losing the task: a joint over its limit is held at the limit and the
   // law is solved again for the others (an active set, config_.saturation_resolves rounds), so
   // that when the CoP guard caps the ankles, hips and torso make up the momentum rate.
   void resolve_saturated(const Eigen::Matrix<double, 6, kNR>& A, const Vector6& b_H,
                          const Vector6& c, bool leaning, const JointsR& limit, JointsR tau_0,
-                         JointsR weight_inv, JointsR& tau) noexcept {
-    for (int round = 0; round < config_.saturation_resolves; ++round) {
-      bool over = false;
-      for (int j = 0; j < kNR; ++j) {
-        if (!std::isfinite(tau(j)) || (limited_ >> j & 1u) || std::abs(tau(j)) <= limit(j))
-          continue;
-        tau_0(j) = std::copysign(limit(j), tau(j));
-        weight_inv(j) = 0.0;
-        limited_ |= 1u << j;
-        over = true;
-      }
-      if (!over) break;
-      law_.compute(config_.mode, leaning ? lean_law_ : config_.law, A, b_H, c, task_.error(),
-                   task_.desired_rate(), task_.integral(), tau_0, weight_inv, tau, terms_);
-    }
-  }
+                         JointsR weight_inv, JointsR& tau) noexcept;
 
   // On the feet, the law as a QP (the authors solved theirs as one; the paper's law alone has
   // no contact or joint limits):
@@ -255,436 +92,73 @@ class SitToStandController {
   // in the model: every fall before this hit one (ankles, torso, knees) and the model's
   // prediction failed from there.
   void solve_on_feet(const Sensors& s, const JointsR& posture, const JointsR& tau_0,
-                     const JointsR& weight_inv, JointsR& tau) noexcept {
-    const auto& D = law_.Delta();
-    const double lambda = std::max(config_.law.pinv_damping, 1e-3);
-    JointsR w_posture;
-    for (int j = 0; j < kNR; ++j) {
-      w_posture(j) = lambda * lambda / std::max(weight_inv(j), 1e-6);
-      if (standing_ && arm_joint_[j]) w_posture(j) *= config_.standing_arm_posture_weight;
-    }
-    Eigen::Matrix<double, kNR, kNR> P;
-    P.noalias() = D.transpose() * D;
-    P.diagonal() += w_posture;
-    JointsR q;
-    q.noalias() = D.transpose() * terms_.bracket;
-    q -= w_posture.cwiseProduct(tau_0);
-
-    coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_, qp_base_H_, qp_base_a0_);
-    if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(P, q);
-    if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, posture, P, q);
-    qp_.clear();
-    add_sole_limits();
-    for (int j = 0; j < kNR; ++j) {
-      qp_.add(JointsR::Unit(j), -torque_limit_(j));
-      qp_.add(-JointsR::Unit(j), -torque_limit_(j));
-    }
-    add_joint_range_limits(s);
-    const auto result = qp_.solve(P, q, tau, config_.qp.max_iterations);
-    // An infeasible or unfinished QP leaves its last iterate, which is dual feasible but can be
-    // far outside every bound (10^5 N m, seen with the plant at 100 solver iterations):
-    // clipped, it is a bang-bang command that throws the robot off its feet. The last optimal
-    // torque is held instead. Counted, not a fault: contact limits can be briefly infeasible
-    // while a foot loads.
-    if (result.status == Qp::Status::kOptimal) {
-      qp_last_tau_ = tau;
-      qp_last_valid_ = true;
-    } else {
-      ++qp_failures_;
-      if (qp_last_valid_) tau = qp_last_tau_;
-    }
-    for (int j = 0; j < kNR; ++j) {
-      if (std::abs(tau(j)) >= torque_limit_(j) - 1e-9) limited_ |= 1u << j;  // at a bound
-    }
-  }
+                     const JointsR& weight_inv, JointsR& tau) noexcept;
 
   // The pelvis's roll and pitch accelerations (rows of the base's acceleration map, world
   // axes) toward -k angle - d rate, as a least-squares term |h^T tau + a0 - target|^2 w.
-  void add_base_orientation_task(Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept {
-    const BaseOrientationTask& g = config_.base_orientation;
-    const Eigen::Matrix3d& R = robot_estimator_.configuration().base_rotation;
-    const Eigen::Vector3d omega = robot_estimator_.velocity().template segment<3>(3);
-    // The base's z axis in the world, (R02, R12, R22): turned about world x by the roll and
-    // about world y by the pitch.
-    const double angle_rad[2] = {std::atan2(-R(1, 2), R(2, 2)), std::atan2(R(0, 2), R(2, 2))};
-    for (int k = g.roll ? 0 : 1; k < 2; ++k) {
-      const JointsR h = qp_base_H_.row(3 + k).transpose();
-      const double target = -g.stiffness_1_s2 * angle_rad[k] - g.damping_1_s * omega(k);
-      const double w = standing_ramp_ * g.weight;
-      P.noalias() += w * h * h.transpose();
-      q.noalias() += w * (qp_base_a0_(3 + k) - target) * h;
-    }
-  }
+  void add_base_orientation_task(Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept;
 
   // The torso's and legs' accelerations (rows of the joints' acceleration map) toward the
   // posture's PD, each as |M_jj (h_j^T tau + a0_j - target_j)|^2 w: see StandingPostureTask.
   void add_standing_posture_task(const Sensors& s, const JointsR& posture,
-                                 Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept {
-    const StandingPostureTask& g = config_.standing_posture;
-    for (int j = 0; j < kNR; ++j) {
-      if (arm_joint_[j]) continue;  // the arms have their own standing weight
-      const hal::JointSample& x = s.robot.joints[j];
-      const double target =
-          g.stiffness_1_s2 * (posture(j) - x.position_rad) - g.damping_1_s * x.velocity_rad_s;
-      const double inertia = dR_.mass_matrix(6 + j, 6 + j);
-      const double w = standing_ramp_ * g.weight * inertia * inertia;
-      const JointsR h = qp_H_.row(j).transpose();
-      P.noalias() += w * h * h.transpose();
-      q.noalias() += w * (qp_a0_(j) - target) * h;
-    }
-  }
+                                 Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept;
 
   // Standing: the final state, once its CoM move has ended.
-  double standing_start_s() const noexcept {
-    return machine_.state_entry_time_s() + machine_.parameters().com_duration_s;
-  }
-  bool standing_after_lift(double t_s) const noexcept {
-    return machine_.state() == SitToStandState::kLift && t_s >= standing_start_s();
-  }
+  double standing_start_s() const noexcept;
+  bool standing_after_lift(double t_s) const noexcept;
 
   // The momentum rate the robot's wrench sensors measure (hands, soles, upper legs) and gravity.
-  Vector6 measured_momentum_rate_now(const Sensors& s) const noexcept {
-    using FR = typename ModelR::FrameId;
-    using hal::WrenchSite;
-    const std::pair<WrenchSite, FR> sites[hal::kNumWrenchSites] = {
-        {WrenchSite::kLeftHand, FR::l_hand_contact},
-        {WrenchSite::kRightHand, FR::r_hand_contact},
-        {WrenchSite::kLeftFoot, FR::l_sole},
-        {WrenchSite::kRightFoot, FR::r_sole},
-        {WrenchSite::kLeftUpperLeg, FR::l_upper_leg_contact},
-        {WrenchSite::kRightUpperLeg, FR::r_upper_leg_contact}};
-    std::array<WorldWrench, hal::kNumWrenchSites> w;
-    for (int i = 0; i < hal::kNumWrenchSites; ++i) {
-      w[i] = world_wrench(s.robot.wrench(sites[i].first), sites[i].second);
-    }
-    return measured_momentum_rate(w.data(), hal::kNumWrenchSites, dR_.com_position_m,
-                                  ModelR::kTotalMass_kg, ModelR::kGravity_m_s2);
-  }
+  Vector6 measured_momentum_rate_now(const Sensors& s) const noexcept;
 
   // Each sole's wrench w = [f; m] (world axes, m about the sole frame's origin) is affine in
   // the torques, w = G tau + w0 (its rows of the torque maps); each row a (sole axes) keeps
   // a . w <= 0, the first keeps the normal force above its minimum.
-  void add_sole_limits() noexcept {
-    const CopBox& box = config_.cop_box_m;
-    const double mu = config_.qp.friction_coefficient;
-    const double rows[9][6] = {{0, 0, -1, 0, 0, 0},           // f_z >= f_min
-                               {1, 0, -mu, 0, 0, 0},          // f_x <= mu f_z
-                               {-1, 0, -mu, 0, 0, 0},         // -f_x <= mu f_z
-                               {0, 1, -mu, 0, 0, 0},          // f_y <= mu f_z
-                               {0, -1, -mu, 0, 0, 0},         // -f_y <= mu f_z
-                               {0, 0, -box.x_max, 0, -1, 0},  // x_cop = -m_y / f_z <= x_max
-                               {0, 0, box.x_min, 0, 1, 0},    // x_cop >= x_min
-                               {0, 0, -box.y_max, 1, 0, 0},   // y_cop = m_x / f_z <= y_max
-                               {0, 0, box.y_min, -1, 0, 0}};  // y_cop >= y_min
-    for (int i = 0; i < contacts_.count(); ++i) {
-      if (contacts_[i].kind != ContactKind::kRobotEnvironment) continue;
-      const auto G = qp_G2_.template middleRows<6>(6 * i);
-      const Vector6 w0 = qp_f_free_.template segment<6>(6 * i);
-      const Eigen::Matrix3d& R = dR_.frame_rotation[contacts_[i].robot_frame];
-      for (int k = 0; k < 9; ++k) {
-        Vector6 a;
-        a.template head<3>() = R * Eigen::Vector3d(rows[k][0], rows[k][1], rows[k][2]);
-        a.template tail<3>() = R * Eigen::Vector3d(rows[k][3], rows[k][4], rows[k][5]);
-        // a . (G tau + w0) <= bound, as the solver's n . tau >= b.
-        const double bound = k == 0 ? -config_.qp.min_normal_force_N : 0.0;
-        qp_.add(-(G.transpose() * a), a.dot(w0) - bound);
-      }
-    }
-  }
+  void add_sole_limits() noexcept;
 
   // q + dq h + dds h^2 / 2 inside [lower + margin, upper - margin], with dds = H tau + a0: the
   // joint decelerates before its stop, and one already past a bound stops there. Bounds beyond
   // accel_cap are left out (not near).
-  void add_joint_range_limits(const Sensors& s) noexcept {
-    const QpSettings& g = config_.qp;
-    const auto& H = qp_H_;
-    const JointsR& a0 = qp_a0_;
-    const double h = g.range_horizon_s;
-    for (int j = 0; j < kNR; ++j) {
-      const double q = s.robot.joints[j].position_rad, dq = s.robot.joints[j].velocity_rad_s;
-      const double hi = ModelR::kJointLimits[j].upper_rad - g.range_margin_rad;
-      const double lo = ModelR::kJointLimits[j].lower_rad + g.range_margin_rad;
-      const AccelerationBounds a = joint_range_acceleration_bounds(q, dq, lo, hi, h);
-      const double amax = a.upper_rad_s2, amin = a.lower_rad_s2;
-      if (amax < g.range_accel_cap_rad_s2)
-        qp_.add(-H.row(j).transpose(), a0(j) - std::max(amax, -g.range_accel_cap_rad_s2));
-      if (amin > -g.range_accel_cap_rad_s2)
-        qp_.add(H.row(j).transpose(), std::min(amin, g.range_accel_cap_rad_s2) - a0(j));
-    }
-  }
+  void add_joint_range_limits(const Sensors& s) noexcept;
 
   // On the feet, an ankle torque beyond what the sole can react (its normal force times the
   // distance from the ankle to the edge of the CoP box) tips the foot over its edge: the
   // paper's law has no such limit, so the ankles are saturated there.
-  void limit_ankles_to_cop(const Sensors& s, JointsR& limit) const noexcept {
-    using FR = typename ModelR::FrameId;
-    using J = typename ModelR::Joint;
-    const struct {
-      hal::WrenchSite site;
-      FR frame;
-      J pitch, roll;
-    } feet[2] = {{hal::WrenchSite::kLeftFoot, FR::l_sole, J::l_ankle_pitch, J::l_ankle_roll},
-                 {hal::WrenchSite::kRightFoot, FR::r_sole, J::r_ankle_pitch, J::r_ankle_roll}};
-    const CopBox& box = config_.cop_box_m;
-    for (const auto& f : feet) {
-      const double fz = std::max(0.0, world_force(s.robot.wrench(f.site), f.frame).z());
-      const int p = static_cast<int>(f.pitch), r = static_cast<int>(f.roll);
-      limit(p) = std::min(limit(p), fz * std::min(-box.x_min, box.x_max));
-      limit(r) = std::min(limit(r), fz * std::min(-box.y_min, box.y_max));
-    }
-  }
+  void limit_ankles_to_cop(const Sensors& s, JointsR& limit) const noexcept;
 
-  bool estimate_ok(const Sensors& s, bool wrenches) noexcept {
-    const std::uint32_t f =
-        check_sensors<ModelR>(s.robot, config_.sensor_limits, wrenches) |
-        check_sensors<ModelH>(s.partner, config_.sensor_limits, false) |
-        (std::isfinite(s.time_s) ? 0u : static_cast<std::uint32_t>(kFaultSensorNonFinite));
-    faults_ |= f;
-    return f == 0;
-  }
+  bool estimate_ok(const Sensors& s, bool wrenches) noexcept;
 
   // Both agents' base from kinematics, then their full dynamics.
-  bool estimate(const Sensors& s) noexcept {
-    JointsR sR, dsR;
-    for (int j = 0; j < kNR; ++j) {
-      sR(j) = s.robot.joints[j].position_rad;
-      dsR(j) = s.robot.joints[j].velocity_rad_s;
-    }
-    JointsH sH, dsH;
-    for (int j = 0; j < kNH; ++j) {
-      sH(j) = s.partner.joints[j].position_rad;
-      dsH(j) = s.partner.joints[j].velocity_rad_s;
-    }
-    if (!robot_estimator_.update(sR, dsR, dR_) || !partner_estimator_.update(sH, dsH, dH_)) {
-      faults_ |= kFaultEstimator;
-      return false;
-    }
-    // The estimators leave forward kinematics and frame Jacobians at the estimate in the Data;
-    // the rest is what this tick uses of each agent (the partner needs no centroidal terms).
-    ModelR::forward_velocities(robot_estimator_.velocity(), dR_);
-    ModelH::forward_velocities(partner_estimator_.velocity(), dH_);
-    dynamics_of<ModelR>(dR_);
-    dynamics_of<ModelH>(dH_);
-    ModelR::gravity_forces(dR_);
-    ModelR::center_of_mass(dR_);
-    ModelR::centroidal_matrix(dR_);
-    ModelR::centroidal_bias(dR_);
-    ModelR::centroidal_momentum(dR_);
-    return true;
-  }
+  bool estimate(const Sensors& s) noexcept;
 
   template <typename Model>
-  static void dynamics_of(typename Model::Data& d) noexcept {
-    Model::frame_biases(d);
-    Model::spatial_inertias(d);
-    Model::mass_matrix(d);
-    Model::factorize_mass_matrix(d);
-    Model::bias_forces(d);
-  }
+  static void dynamics_of(typename Model::Data& d) noexcept;
 
   // World-frame force of a wrench sample measured in the contact frame `frame` of R.
   Eigen::Vector3d world_force(const hal::WrenchSample& w,
-                              typename ModelR::FrameId frame) const noexcept {
-    return dR_.frame_rotation[static_cast<int>(frame)] *
-           Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
-  }
+                              typename ModelR::FrameId frame) const noexcept;
 
   // The same wrench in world axes, its moment about the frame's origin, which it also gives.
   WorldWrench world_wrench(const hal::WrenchSample& w,
-                           typename ModelR::FrameId frame) const noexcept {
-    const int f = static_cast<int>(frame);
-    const Eigen::Matrix3d& R = dR_.frame_rotation[f];
-    WorldWrench out;
-    out.position_m = dR_.frame_position_m[f];
-    out.force_N = R * Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
-    out.moment_Nm = R * Eigen::Vector3d(w.wrench[3], w.wrench[4], w.wrench[5]);
-    return out;
-  }
+                           typename ModelR::FrameId frame) const noexcept;
 
-  void step_state_machine(const Sensors& s) noexcept {
-    using FR = typename ModelR::FrameId;
-    using hal::WrenchSite;
-    SitToStandInputs in;
-    in.time_s = s.time_s;
-    in.left_hand_force_x_N =
-        world_force(s.robot.wrench(WrenchSite::kLeftHand), FR::l_hand_contact).x();
-    in.right_hand_force_x_N =
-        world_force(s.robot.wrench(WrenchSite::kRightHand), FR::r_hand_contact).x();
-    in.left_foot_force_z_N = world_force(s.robot.wrench(WrenchSite::kLeftFoot), FR::l_sole).z();
-    in.right_foot_force_z_N = world_force(s.robot.wrench(WrenchSite::kRightFoot), FR::r_sole).z();
-    if (!machine_.step(in)) return;
-    // Entering a state: its contacts, its posture, and a CoM move from where the reference is
-    // now to the measured CoM plus the state's delta (as the authors' implementation does).
-    const StateParameters& p = machine_.parameters();
-    if (p.contacts == RobotContacts::kFeet && robot_contacts_ != RobotContacts::kFeet) {
-      set_robot_contacts(RobotContacts::kFeet);
-      robot_estimator_.reanchor(FR::l_sole, dR_);
-      // The angular momentum was free in state 2: its integral starts again on the feet.
-      task_.clear_angular_integral();
-    }
-    set_posture(p.posture_rad, s.time_s);
-    const auto now = com_reference_.sample(s.time_s);
-    com_reference_.start(now.position, dR_.com_position_m + p.com_delta_m, s.time_s,
-                         p.com_duration_s);
-  }
+  void step_state_machine(const Sensors& s) noexcept;
 
-  void set_robot_contacts(RobotContacts which) noexcept {
-    using FR = typename ModelR::FrameId;
-    contacts_.remove_robot_environment();
-    const bool feet = which == RobotContacts::kFeet;
-    contacts_.add_robot_environment(static_cast<int>(feet ? FR::l_sole : FR::l_upper_leg_contact));
-    contacts_.add_robot_environment(static_cast<int>(feet ? FR::r_sole : FR::r_upper_leg_contact));
-    robot_contacts_ = which;
-    qp_last_valid_ = false;  // a torque held from other contacts would be stale
-  }
+  void set_robot_contacts(RobotContacts which) noexcept;
 
   // sum over the hands of J_hand^T w: the measured pull of the bar as a generalized force on R.
-  DofsR measured_hand_force(const Sensors& s) const noexcept {
-    using FR = typename ModelR::FrameId;
-    DofsR f = DofsR::Zero();
-    const std::pair<hal::WrenchSite, FR> hands[2] = {
-        {hal::WrenchSite::kLeftHand, FR::l_hand_contact},
-        {hal::WrenchSite::kRightHand, FR::r_hand_contact}};
-    for (const auto& [site, frame] : hands) {
-      const WorldWrench w = world_wrench(s.robot.wrench(site), frame);
-      Vector6 world;
-      world << w.force_N, w.moment_Nm;
-      f.noalias() += dR_.frame_jacobian[static_cast<int>(frame)].transpose() * world;
-    }
-    return f;
-  }
+  DofsR measured_hand_force(const Sensors& s) const noexcept;
 
-  void set_postural_gains() noexcept {
-    using J = typename ModelR::Joint;
-    const PosturalGains& g = config_.postural;
-    kp_.setZero();
-    auto set = [&](J j, double k) { kp_(static_cast<int>(j)) = k; };
-    set(J::torso_pitch, g.torso_Nm_rad[0]);
-    set(J::torso_roll, g.torso_Nm_rad[1]);
-    set(J::torso_yaw, g.torso_Nm_rad[2]);
-    const J arms[2][4] = {{J::l_shoulder_pitch, J::l_shoulder_roll, J::l_shoulder_yaw, J::l_elbow},
-                          {J::r_shoulder_pitch, J::r_shoulder_roll, J::r_shoulder_yaw, J::r_elbow}};
-    const J legs[2][6] = {
-        {J::l_hip_pitch, J::l_hip_roll, J::l_hip_yaw, J::l_knee, J::l_ankle_pitch, J::l_ankle_roll},
-        {J::r_hip_pitch, J::r_hip_roll, J::r_hip_yaw, J::r_knee, J::r_ankle_pitch,
-         J::r_ankle_roll}};
-    arm_joint_.fill(false);
-    for (const auto& arm : arms) {
-      for (int k = 0; k < 4; ++k) {
-        set(arm[k], g.arm_Nm_rad[k]);
-        arm_joint_[static_cast<int>(arm[k])] = true;
-      }
-    }
-    for (const auto& leg : legs) {
-      for (int k = 0; k < 6; ++k) set(leg[k], g.leg_Nm_rad[k]);
-    }
-    for (int j = 0; j < kNR; ++j) {
-      torque_limit_(j) = std::min(config_.torque_limit_Nm, ModelR::kJointLimits[j].effort_Nm);
-    }
-  }
+  void set_postural_gains() noexcept;
 
   // The next postural reference, reached along a minimum-jerk move from the current one: a step
   // of up to 0.9 rad (the knees from state 2 to 3) would put kp * 0.9 on them at once.
-  void set_posture(const PostureReference& p, double t_s) noexcept {
-    using J = typename ModelR::Joint;
-    JointsR target = JointsR::Zero();
-    auto set = [&](J j, double v) { target(static_cast<int>(j)) = v; };
-    set(J::torso_pitch, p.torso_pitch);
-    for (const auto& [sp, sr, sy, el] :
-         {std::array<J, 4>{J::l_shoulder_pitch, J::l_shoulder_roll, J::l_shoulder_yaw, J::l_elbow},
-          std::array<J, 4>{J::r_shoulder_pitch, J::r_shoulder_roll, J::r_shoulder_yaw,
-                           J::r_elbow}}) {
-      set(sp, p.shoulder_pitch);
-      set(sr, p.shoulder_roll);
-      set(sy, p.shoulder_yaw);
-      set(el, p.elbow);
-    }
-    for (const auto& [hp, hr, kn, ap] :
-         {std::array<J, 4>{J::l_hip_pitch, J::l_hip_roll, J::l_knee, J::l_ankle_pitch},
-          std::array<J, 4>{J::r_hip_pitch, J::r_hip_roll, J::r_knee, J::r_ankle_pitch}}) {
-      set(hp, p.hip_pitch);
-      set(hr, p.hip_roll);
-      set(kn, p.knee);
-      set(ap, p.ankle_pitch);
-    }
-    // Some of the design note's postures lie beyond this model's stops (the state-3 elbow):
-    // a reference there only pushes the joint into its stop and past the QP's range margin,
-    // which then asks for the opposite. So the references stay posture_limit_margin_rad inside.
-    const double m = config_.posture_limit_margin_rad;
-    for (int j = 0; j < kNR; ++j) {
-      const auto& l = ModelR::kJointLimits[j];
-      target(j) = l.upper_rad - l.lower_rad > 2.0 * m
-                      ? std::clamp(target(j), l.lower_rad + m, l.upper_rad - m)
-                      : 0.5 * (l.lower_rad + l.upper_rad);
-    }
-    const JointsR from = posture_reference_.sample(t_s).position;
-    posture_reference_.start(from, target, t_s, config_.posture_transition_s);
-  }
+  void set_posture(const PostureReference& p, double t_s) noexcept;
 
-  void safe_commands(Commands& cmd) const noexcept {
-    for (int j = 0; j < kNR; ++j) {
-      cmd.joints[j] = {hal::JointMode::kDamping, 0.0, config_.safe_damping_Nm_s_rad};
-    }
-  }
+  void safe_commands(Commands& cmd) const noexcept;
 
-  void fill_status(const Sensors& s, const Commands& cmd, TickStatus& st) const noexcept {
-    st.tick = tick_count_;
-    st.time_s = s.time_s;
-    st.state = machine_.state();
-    st.mode = config_.mode;
-    st.faults = faults_;
-    st.safe_state = faults_ != 0;
-    st.torque_limited_joints = limited_;
-    st.alpha = terms_.alpha;
-    st.V = terms_.V;
-    st.dV_predicted = terms_.dV_predicted;
-    for (int k = 0; k < 6; ++k) {
-      st.chi[k] = dR_.centroidal_momentum(k);
-      st.chi_desired[k] = task_.desired()(k);
-      st.chi_error[k] = task_.error()(k);
-      st.chi_rate_model[k] = chi_rate_model_(k);
-      st.momentum_rate_bias[k] = observer_bias_(k);
-    }
-    const auto ref = com_reference_.sample(s.time_s);
-    for (int k = 0; k < 3; ++k) {
-      st.com_m[k] = dR_.com_position_m(k);
-      st.com_desired_m[k] = ref.position(k);
-    }
-    st.contact_count = coupled_.rows() / 6;
-    for (int i = 0; i < kMaxContacts; ++i) {
-      st.contact_kinds[i] =
-          i < contacts_.count() ? contacts_[i].kind : ContactKind::kRobotEnvironment;
-    }
-    for (int k = 0; k < kMaxConstraintRows; ++k) {
-      st.contact_wrenches[k] = k < wrenches_.size() ? wrenches_(k) : 0.0;
-    }
-    st.dropped_pivots = coupled_.dropped_pivots();
-    fill_measured_forces(s, st);
-    st.num_joints = kNR;
-    for (int j = 0; j < kNR; ++j) {
-      st.torque_command_Nm[j] =
-          cmd.joints[j].mode == hal::JointMode::kTorque ? cmd.joints[j].setpoint : 0.0;
-    }
-    st.transitions = static_cast<std::uint32_t>(machine_.log().count());
-  }
+  void fill_status(const Sensors& s, const Commands& cmd, TickStatus& st) const noexcept;
 
-  void fill_measured_forces(const Sensors& s, TickStatus& st) const noexcept {
-    using FR = typename ModelR::FrameId;
-    using hal::WrenchSite;
-    const Eigen::Vector3d hands[2] = {
-        world_force(s.robot.wrench(WrenchSite::kLeftHand), FR::l_hand_contact),
-        world_force(s.robot.wrench(WrenchSite::kRightHand), FR::r_hand_contact)};
-    for (int h = 0; h < 2; ++h) {
-      for (int k = 0; k < 3; ++k) st.hand_force_world_N[h][k] = hands[h](k);
-    }
-    st.foot_force_z_world_N = {world_force(s.robot.wrench(WrenchSite::kLeftFoot), FR::l_sole).z(),
-                               world_force(s.robot.wrench(WrenchSite::kRightFoot), FR::r_sole).z()};
-    st.seat_force_z_world_N =
-        world_force(s.robot.wrench(WrenchSite::kLeftUpperLeg), FR::l_upper_leg_contact).z() +
-        world_force(s.robot.wrench(WrenchSite::kRightUpperLeg), FR::r_upper_leg_contact).z();
-    const double cos_tilt = robot_estimator_.configuration().base_rotation(2, 2);
-    st.base_tilt_rad = std::acos(std::clamp(cos_tilt, -1.0, 1.0));
-  }
+  void fill_measured_forces(const Sensors& s, TickStatus& st) const noexcept;
 
   ControllerConfig config_;
   LawGains<6> lean_law_;  // config_.law with the angular rows weighted by lean_angular_weight

@@ -11,11 +11,8 @@
 // _impl header in one .cpp and instantiate the class there.
 #pragma once
 
-#include <Eigen/Geometry>
-#include <algorithm>
 #include <array>
-#include <cmath>
-#include <utility>
+#include <cstdint>
 
 #include "control/contact_set.hpp"
 #include "control/controller_config.hpp"

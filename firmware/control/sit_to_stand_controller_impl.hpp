@@ -4,6 +4,11 @@
 // defined in the class: without it the tick took 24.6 us instead of 19.9 (bench_tick).
 #pragma once
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
 #include "control/sit_to_stand_controller.hpp"
 
 namespace pact::firmware {

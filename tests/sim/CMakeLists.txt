@@ -7,4 +7,5 @@ endfunction()
 
 pact_sim_test(plant_test pact_sim pact_model_pact_icub)
 pact_sim_test(sit_to_stand_sim_test pact_sit_to_stand_run)
+pact_sim_test(base_lean_test pact_sit_to_stand_run)
 pact_sim_test(partner_driver_test pact_partner_driver pact_model_pact_icub)

@@ -34,7 +34,7 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (int j = 0; j < kN; ++j)
       std::fprintf(f, ",q_%s_%s_rad", agent, model::pact_icub::kJointNames[j]);
   }
-  std::fprintf(f, ",l_hand_fz_N,r_hand_fz_N,chair_force_N\n");
+  std::fprintf(f, ",l_hand_fz_N,r_hand_fz_N,chair_force_N,base_pitch_rad\n");
   for (const TickRecord& t : run.records) {
     std::fprintf(f, "%.3f,%d,%u", t.time_s, t.state, t.faults);
     for (double v : t.com_m) std::fprintf(f, ",%.6f", v);
@@ -52,8 +52,8 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_torque_Nm[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.robot_position_rad[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_position_rad[j]);
-    std::fprintf(f, ",%.4f,%.4f,%.4f\n", t.hand_force_z_N[0], t.hand_force_z_N[1],
-                 t.chair_force_magnitude_N);
+    std::fprintf(f, ",%.4f,%.4f,%.4f,%.6f\n", t.hand_force_z_N[0], t.hand_force_z_N[1],
+                 t.chair_force_magnitude_N, t.base_pitch_rad);
   }
   return std::fclose(f) == 0;
 }
@@ -99,8 +99,9 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
   std::printf("\n  final CoM height %.4f m, reference %.4f m (error %+.1f mm)\n",
               r.final_com_height_m, r.final_com_height_ref_m,
               1e3 * (r.final_com_height_m - r.final_com_height_ref_m));
-  std::printf("  base tilt: max %.1f deg, final %.1f deg\n", r.max_base_tilt_rad * kRadToDeg,
-              r.final_base_tilt_rad * kRadToDeg);
+  std::printf("  base tilt: max %.1f deg, final %.1f deg (pitch %+.1f deg, < 0: leaning back)\n",
+              r.max_base_tilt_rad * kRadToDeg, r.final_base_tilt_rad * kRadToDeg,
+              r.final_base_pitch_rad * kRadToDeg);
   std::printf(
       "  posture at the end: torso pitch %+.1f deg (< 0: bent back), twist %.1f deg "
       "(largest torso or hip yaw); on a stop:",

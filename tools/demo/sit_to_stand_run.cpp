@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "base_lean.hpp"
 #include "control/sit_to_stand_controller.hpp"
 #include "pact/sim/plant.hpp"
 #include "pact/sim/sim_backend.hpp"
@@ -46,10 +47,6 @@ bool sites_match_controller_frames(const sim::Scene& scene) {
     }
   }
   return true;
-}
-
-double tilt_of(const Eigen::Isometry3d& T) {
-  return std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0));
 }
 
 // Each hand's measured world-x force averaged over the window_s before record k.
@@ -123,6 +120,7 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
     r.final_com_height_m = end.com_m[2];
     r.final_com_height_ref_m = end.com_desired_m[2];
     r.final_base_tilt_rad = end.base_tilt_rad;
+    r.final_base_pitch_rad = end.base_pitch_rad;
     using J = Model::Joint;
     r.final_torso_pitch_rad = end.robot_position_rad[static_cast<int>(J::torso_pitch)];
     for (J j : {J::torso_yaw, J::l_hip_yaw, J::r_hip_yaw}) {
@@ -254,7 +252,9 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
     t.chair_force_N = c.chair_normal_force_N;
     t.chair_force_magnitude_N = c.chair_force_magnitude_N;
-    t.base_tilt_rad = tilt_of(plant.base_pose(sim::Agent::kRobot));
+    const Eigen::Isometry3d base = plant.base_pose(sim::Agent::kRobot);
+    t.base_tilt_rad = tilt_of(base);
+    t.base_pitch_rad = pitch_of(base);
     t.sole_x_m =
         0.5 * (plant.frame_pose(sim::Agent::kRobot, frames[site_feet[0]]).translation().x() +
                plant.frame_pose(sim::Agent::kRobot, frames[site_feet[1]]).translation().x());

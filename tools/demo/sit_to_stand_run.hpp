@@ -41,6 +41,7 @@ struct TickRecord {
   double chair_force_N;            // world z (what the seat carries)
   double chair_force_magnitude_N;  // the magnitude (a leg against the chair's front face too)
   double base_tilt_rad;
+  double base_pitch_rad;         // signed (base_lean.hpp): < 0 the pelvis leans back
   double sole_x_m;               // true mean x of the two sole frames: where the support is
   std::array<double, 3> hand_m;  // true mean position of the robot's two hand frames (the bar)
 };
@@ -65,6 +66,7 @@ struct RunSummary {
   double final_com_height_ref_m = 0.0;
   double max_base_tilt_rad = 0.0;
   double final_base_tilt_rad = 0.0;
+  double final_base_pitch_rad = 0.0;  // signed: < 0 leaning back, toward the chair
   // The robot's posture at the end, from its encoders: the base tilt alone can look upright
   // while the chest is bent back onto the torso's stop or the body twisted at torso and hips
   // (docs/simulation.md, eleventh session).

@@ -237,6 +237,8 @@ class CoupledDynamics {
   bool rank_deficient() const noexcept { return dropped_pivots_ > 0; }
   int dropped_pivots() const noexcept { return dropped_pivots_; }
   int rows() const noexcept { return contacts_.rows(); }
+  // The contacts of the last update, in the order of the rows of every map above.
+  const ContactSet& contacts() const noexcept { return contacts_; }
 
   // x <- Gamma^-1 x for a vector or a matrix of right-hand sides (the truncated pseudo-solve
   // when rank-deficient).

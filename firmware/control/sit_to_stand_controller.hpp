@@ -68,7 +68,9 @@ class SitToStandController {
   const typename ModelR::Data& robot_data() const noexcept { return dR_; }
   const typename ModelH::Data& partner_data() const noexcept { return dH_; }
   const CoupledDynamics<ModelH, ModelR>& coupled() const noexcept { return coupled_; }
-  const ContactSet& contacts() const noexcept { return contacts_; }
+  // The contacts of the coupled model, in the order of the status's contact rows: all of the
+  // state's, or robot-only R's own (the bar's are then a measured force, not contacts).
+  const ContactSet& contacts() const noexcept { return coupled_.contacts(); }
 
  private:
   void control(const Sensors& s, double dt_s, Commands& cmd) noexcept;

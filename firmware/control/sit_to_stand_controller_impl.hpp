@@ -327,11 +327,13 @@ inline void SitToStandController<ModelH, ModelR>::add_sole_limits() noexcept {
                              {0, 0, box.x_min, 0, 1, 0},    // x_cop >= x_min
                              {0, 0, -box.y_max, 1, 0, 0},   // y_cop = m_x / f_z <= y_max
                              {0, 0, box.y_min, -1, 0, 0}};  // y_cop >= y_min
-  for (int i = 0; i < contacts_.count(); ++i) {
-    if (contacts_[i].kind != ContactKind::kRobotEnvironment) continue;
+  // The model's rows, not contacts_'s: robot-only, the model has R's own contacts alone.
+  const ContactSet& modelled = coupled_.contacts();
+  for (int i = 0; i < modelled.count(); ++i) {
+    if (modelled[i].kind != ContactKind::kRobotEnvironment) continue;
     const auto G = qp_G2_.template middleRows<6>(6 * i);
     const Vector6 w0 = qp_f_free_.template segment<6>(6 * i);
-    const Eigen::Matrix3d& R = dR_.frame_rotation[contacts_[i].robot_frame];
+    const Eigen::Matrix3d& R = dR_.frame_rotation[modelled[i].robot_frame];
     for (int k = 0; k < 9; ++k) {
       Vector6 a;
       a.template head<3>() = R * Eigen::Vector3d(rows[k][0], rows[k][1], rows[k][2]);
@@ -607,10 +609,10 @@ inline void SitToStandController<ModelH, ModelR>::fill_status(const Sensors& s, 
     st.com_m[k] = dR_.com_position_m(k);
     st.com_desired_m[k] = ref.position(k);
   }
-  st.contact_count = coupled_.rows() / 6;
+  const ContactSet& modelled = coupled_.contacts();  // the rows of wrenches_
+  st.contact_count = modelled.count();
   for (int i = 0; i < kMaxContacts; ++i) {
-    st.contact_kinds[i] =
-        i < contacts_.count() ? contacts_[i].kind : ContactKind::kRobotEnvironment;
+    st.contact_kinds[i] = i < modelled.count() ? modelled[i].kind : ContactKind::kRobotEnvironment;
   }
   for (int k = 0; k < kMaxConstraintRows; ++k) {
     st.contact_wrenches[k] = k < wrenches_.size() ? wrenches_(k) : 0.0;

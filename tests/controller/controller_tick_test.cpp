@@ -205,22 +205,27 @@ int run_onto_the_feet(Controller& controller, Commands& cmd, TickStatus& status,
   return checked;
 }
 
-TEST_F(ControllerTick, OnTheFeetTheQpKeepsEachSoleInsideItsFrictionAndCopLimits) {
+// Checks every sole limit of the QP on the feet, on a controller built from `config`.
+void expect_soles_within_limits(const pact::firmware::ControllerConfig& config) {
   using pact::firmware::ContactKind;
-  const pact::firmware::ControllerConfig config;
   ASSERT_TRUE(config.contact_qp);
+  const auto owned = std::make_unique<Controller>(config);  // 140 kB: not on the stack
+  Controller& controller = *owned;
+  ASSERT_TRUE(controller.init(seated_frame(0.0)));
+  Commands cmd;
+  TickStatus status;
   const pact::firmware::CopBox& box = config.cop_box_m;
   const double mu = config.qp.friction_coefficient, tol = 1e-6;
   int soles = 0, at_an_edge = 0;
-  const int checked = run_onto_the_feet(*controller_, cmd_, status_, [&] {
-    for (int i = 0; i < status_.contact_count; ++i) {
-      if (status_.contact_kinds[i] != ContactKind::kRobotEnvironment) continue;
-      const int frame = controller_->contacts()[i].robot_frame;
-      const Eigen::Matrix3d& R = controller_->robot_data().frame_rotation[frame];
+  const int checked = run_onto_the_feet(controller, cmd, status, [&] {
+    for (int i = 0; i < status.contact_count; ++i) {
+      if (status.contact_kinds[i] != ContactKind::kRobotEnvironment) continue;
+      const int frame = controller.contacts()[i].robot_frame;
+      const Eigen::Matrix3d& R = controller.robot_data().frame_rotation[frame];
       Eigen::Vector3d f, m;
       for (int k = 0; k < 3; ++k) {
-        f(k) = status_.contact_wrenches[6 * i + k];
-        m(k) = status_.contact_wrenches[6 * i + 3 + k];
+        f(k) = status.contact_wrenches[6 * i + k];
+        m(k) = status.contact_wrenches[6 * i + 3 + k];
       }
       const Eigen::Vector3d fl = R.transpose() * f, ml = R.transpose() * m;
       ++soles;
@@ -235,13 +240,27 @@ TEST_F(ControllerTick, OnTheFeetTheQpKeepsEachSoleInsideItsFrictionAndCopLimits)
       at_an_edge += std::abs(x_cop - box.x_min) < 1e-4 || std::abs(x_cop - box.x_max) < 1e-4;
     }
     for (int j = 0; j < Model::kNumJoints; ++j) {
-      EXPECT_LE(std::abs(cmd_.joints[j].setpoint), Model::kJointLimits[j].effort_Nm + 1e-9);
+      EXPECT_LE(std::abs(cmd.joints[j].setpoint), Model::kJointLimits[j].effort_Nm + 1e-9);
     }
   });
   EXPECT_GT(checked, 100) << "the state machine reached the feet";
   EXPECT_EQ(soles, 2 * checked);
   EXPECT_GT(at_an_edge, 0) << "a CoP limit bound, not merely unneeded";
-  EXPECT_EQ(controller_->qp_failures(), 0u);
+  EXPECT_EQ(controller.qp_failures(), 0u);
+}
+
+TEST(ControllerTickQp, OnTheFeetTheQpKeepsEachSoleInsideItsFrictionAndCopLimits) {
+  expect_soles_within_limits(pact::firmware::ControllerConfig{});
+}
+
+// Robot-only, the coupled model holds R's own contacts and not the bar's, so its rows are not
+// those of the controller's full contact set: the sole limits and the status must follow the
+// model's (they once read the partner's rows for the soles').
+TEST(ControllerTickQp, RobotOnlyOnTheFeetTheQpKeepsEachSoleInsideItsLimits) {
+  pact::firmware::ControllerConfig config;
+  config.mode = pact::firmware::ControlMode::kRobotOnly;
+  ASSERT_TRUE(config.bar_held);
+  expect_soles_within_limits(config);
 }
 
 TEST_F(ControllerTick, OnTheFeetTheQpAllocatesNothing) {

@@ -71,6 +71,25 @@ struct BaseOrientationTask {
   bool roll = true;  // off: pitch only
 };
 
+// A joint-torque feedback on the pelvis's tilt once standing, added to the QP's answer, whose
+// sole, torque and range limits hold for the sum. Pitch: each hip pitch gets stiffness * u and
+// the torso pitch -stiffness * u, u = -(pitch + damping * pitch rate), both turning the pelvis
+// against the chest; roll likewise on the hip and torso roll joints; and the torso's yaw joint
+// a PD toward zero. The base-orientation and posture tasks alone leave the pelvis where it is:
+// the accelerations they ask for are met in the coupled model, whose bar gives way where the
+// plant's rigid one does not, so the torque planned for them ends as the bar's internal force,
+// and 7 of 20 mass-error seeds stood 15-21 degrees back. These torques are not planned by the
+// QP, so they act on the plant whatever the model predicts of them (docs/simulation.md,
+// fourteenth session).
+struct PelvisTiltFeedback {
+  bool enabled = true;
+  double stiffness_Nm_rad = 10.0;  // per hip and on the torso
+  double damping_s = 0.5;          // without it seeds 6 and 7 fell in the first standing second
+  bool roll = true;                // pitch alone: seeds 5 and 7 with noise stood 13 degrees rolled
+  // The torso's yaw: without it seeds 16 and 17 twisted onto its stop (0.87 rad) and fell.
+  double yaw_stiffness_Nm_rad = 10.0;
+};
+
 // A joint-space posture task on the torso and legs, a term of the QP on the feet once standing:
 // each joint's acceleration toward stiffness * (posture - q) - damping * dq, the residual of
 // joint j weighted by its own inertia M_jj squared (torque units, so that an ankle's 1e-3 kg m^2
@@ -112,12 +131,13 @@ struct ControllerConfig {
   double torque_limit_Nm = 60.0;       // saturation; the model's effort limit if lower
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
   SensorLimits sensor_limits{};
-  // The standing tasks: these three act only in the final state once its CoM move has ended.
+  // The standing tasks: these four act only in the final state once its CoM move has ended.
   // On by default, as a set (off: `--no-standing-tasks`): with them the robustness table's
   // runs stand in 6 of 11, without them in none, but the one with the plant's solver at 100
   // iterations falls, where without them it holds (docs/simulation.md).
   MomentumObserverConfig momentum_observer{};
   BaseOrientationTask base_orientation{};
+  PelvisTiltFeedback pelvis_tilt_feedback{};
   StandingPostureTask standing_posture{};
   // The pelvis and posture tasks' weights rise linearly over this long once standing (0: at
   // once). 0.5, 1 and 2 s each stood 6 of the 11 runs, at once 5 (docs/simulation.md).

@@ -102,6 +102,10 @@ class SitToStandController {
   void add_standing_posture_task(const Sensors& s, const JointsR& posture,
                                  Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept;
 
+  // The torques of PelvisTiltFeedback, added to offset (the hips' pitch and roll joints and the
+  // torso's three).
+  void pelvis_tilt_torque(const Sensors& s, JointsR& offset) const noexcept;
+
   // Standing: the final state, once its CoM move has ended.
   double standing_start_s() const noexcept;
   bool standing_after_lift(double t_s) const noexcept;

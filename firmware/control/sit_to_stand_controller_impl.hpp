@@ -223,11 +223,17 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
   coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_, qp_base_H_, qp_base_a0_);
   if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(P, q);
   if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, posture, P, q);
+  // The QP plans tau without the offset (its costs are as they were) and its limits bind the
+  // sum tau + offset: the wrenches' and joint accelerations' free terms take the offset's.
+  JointsR offset = JointsR::Zero();
+  if (standing_ && config_.pelvis_tilt_feedback.enabled) pelvis_tilt_torque(s, offset);
+  qp_f_free_.noalias() += qp_G2_ * offset;
+  qp_a0_.noalias() += qp_H_ * offset;
   qp_.clear();
   add_sole_limits();
   for (int j = 0; j < kNR; ++j) {
-    qp_.add(JointsR::Unit(j), -torque_limit_(j));
-    qp_.add(-JointsR::Unit(j), -torque_limit_(j));
+    qp_.add(JointsR::Unit(j), -torque_limit_(j) - offset(j));
+    qp_.add(-JointsR::Unit(j), -torque_limit_(j) + offset(j));
   }
   add_joint_range_limits(s);
   const auto result = qp_.solve(P, q, tau, config_.qp.max_iterations);
@@ -237,6 +243,7 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
   // torque is held instead. Counted, not a fault: contact limits can be briefly infeasible
   // while a foot loads.
   if (result.status == Qp::Status::kOptimal) {
+    tau += offset;
     qp_last_tau_ = tau;
     qp_last_valid_ = true;
   } else {
@@ -264,6 +271,34 @@ inline void SitToStandController<ModelH, ModelR>::add_base_orientation_task(
     P.noalias() += w * h * h.transpose();
     q.noalias() += w * (qp_base_a0_(3 + k) - target) * h;
   }
+}
+
+template <typename ModelH, typename ModelR>
+inline void SitToStandController<ModelH, ModelR>::pelvis_tilt_torque(
+    const Sensors& s, JointsR& offset) const noexcept {
+  using J = typename ModelR::Joint;
+  const PelvisTiltFeedback& g = config_.pelvis_tilt_feedback;
+  const Eigen::Matrix3d& R = robot_estimator_.configuration().base_rotation;
+  const Eigen::Vector3d omega = robot_estimator_.velocity().template segment<3>(3);
+  // The angles of add_base_orientation_task: the base's z axis turned about world x and y.
+  const double roll_rad = std::atan2(-R(1, 2), R(2, 2));
+  const double pitch_rad = std::atan2(R(0, 2), R(2, 2));
+  const double k = standing_ramp_ * g.stiffness_Nm_rad;
+  const double u_pitch = k * (-pitch_rad - g.damping_s * omega(1));
+  offset(static_cast<int>(J::l_hip_pitch)) += u_pitch;
+  offset(static_cast<int>(J::r_hip_pitch)) += u_pitch;
+  offset(static_cast<int>(J::torso_pitch)) -= u_pitch;
+  if (g.roll) {
+    // The signs that held in the plant; the three other sets tried rolled the robot over.
+    const double u_roll = k * (-roll_rad - g.damping_s * omega(0));
+    offset(static_cast<int>(J::l_hip_roll)) -= u_roll;
+    offset(static_cast<int>(J::r_hip_roll)) -= u_roll;
+    offset(static_cast<int>(J::torso_roll)) += u_roll;
+  }
+  // The torso's yaw toward zero, its standing posture: a joint PD.
+  const hal::JointSample& yaw = s.robot.joints[static_cast<int>(J::torso_yaw)];
+  offset(static_cast<int>(J::torso_yaw)) -= standing_ramp_ * g.yaw_stiffness_Nm_rad *
+                                            (yaw.position_rad + g.damping_s * yaw.velocity_rad_s);
 }
 
 template <typename ModelH, typename ModelR>

@@ -74,6 +74,7 @@ void Plant::Impl::accumulate_wrenches(bool last_substep) noexcept {
     for (AgentSim& s : agents) s.contact_summary = {};
   }
   Eigen::Vector3d chair_force[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Eigen::Vector3d chair_force_feet[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   for (int i = 0; i < contacts.count; ++i) {
     const ContactRecord& r = contact_pool[i];
     AgentSim& s = agents[r.agent];
@@ -92,14 +93,21 @@ void Plant::Impl::accumulate_wrenches(bool last_substep) noexcept {
       ++c.chair_contacts;
       c.chair_normal_force_N += f[2];
       chair_force[r.agent] += vec(f);
+      for (int fb : s.foot_bodies) {
+        if (fb != r.body) continue;
+        ++c.chair_contacts_feet;
+        chair_force_feet[r.agent] += vec(f);
+      }
       dVector3 v;
       dBodyGetPointVel(s.bodies[r.body], r.point_m.x(), r.point_m.y(), r.point_m.z(), v);
       c.max_chair_slip_m_s = std::max(c.max_chair_slip_m_s, std::hypot(v[0], v[1]));
     }
   }
   if (last_substep) {
-    for (std::size_t a = 0; a < agents.size(); ++a)
+    for (std::size_t a = 0; a < agents.size(); ++a) {
       agents[a].contact_summary.chair_force_magnitude_N = chair_force[a].norm();
+      agents[a].contact_summary.chair_force_feet_N = chair_force_feet[a].norm();
+    }
   }
   for (AgentSim& s : agents) {
     for (std::size_t w = 0; w < s.welds.size(); ++w) {

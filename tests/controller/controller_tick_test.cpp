@@ -205,40 +205,48 @@ int run_onto_the_feet(Controller& controller, Commands& cmd, TickStatus& status,
   return checked;
 }
 
+// Expects each modelled sole's wrench of this tick inside its friction and CoP limits; counts
+// the soles checked and those with the CoP at a front or back edge.
+void expect_soles_within_limits_now(const Controller& controller, const TickStatus& status,
+                                    const pact::firmware::ControllerConfig& config, int& soles,
+                                    int& at_an_edge) {
+  using pact::firmware::ContactKind;
+  const pact::firmware::CopBox& box = config.cop_box_m;
+  const double mu = config.qp.friction_coefficient, tol = 1e-6;
+  for (int i = 0; i < status.contact_count; ++i) {
+    if (status.contact_kinds[i] != ContactKind::kRobotEnvironment) continue;
+    const int frame = controller.contacts()[i].robot_frame;
+    const Eigen::Matrix3d& R = controller.robot_data().frame_rotation[frame];
+    Eigen::Vector3d f, m;
+    for (int k = 0; k < 3; ++k) {
+      f(k) = status.contact_wrenches[6 * i + k];
+      m(k) = status.contact_wrenches[6 * i + 3 + k];
+    }
+    const Eigen::Vector3d fl = R.transpose() * f, ml = R.transpose() * m;
+    ++soles;
+    EXPECT_GE(fl.z(), config.qp.min_normal_force_N - tol);
+    EXPECT_LE(std::abs(fl.x()), mu * fl.z() + tol);
+    EXPECT_LE(std::abs(fl.y()), mu * fl.z() + tol);
+    const double x_cop = -ml.y() / fl.z(), y_cop = ml.x() / fl.z();
+    EXPECT_GE(x_cop, box.x_min - tol);
+    EXPECT_LE(x_cop, box.x_max + tol);
+    EXPECT_GE(y_cop, box.y_min - tol);
+    EXPECT_LE(y_cop, box.y_max + tol);
+    at_an_edge += std::abs(x_cop - box.x_min) < 1e-4 || std::abs(x_cop - box.x_max) < 1e-4;
+  }
+}
+
 // Checks every sole limit of the QP on the feet, on a controller built from `config`.
 void expect_soles_within_limits(const pact::firmware::ControllerConfig& config) {
-  using pact::firmware::ContactKind;
   ASSERT_TRUE(config.contact_qp);
   const auto owned = std::make_unique<Controller>(config);  // 140 kB: not on the stack
   Controller& controller = *owned;
   ASSERT_TRUE(controller.init(seated_frame(0.0)));
   Commands cmd;
   TickStatus status;
-  const pact::firmware::CopBox& box = config.cop_box_m;
-  const double mu = config.qp.friction_coefficient, tol = 1e-6;
   int soles = 0, at_an_edge = 0;
   const int checked = run_onto_the_feet(controller, cmd, status, [&] {
-    for (int i = 0; i < status.contact_count; ++i) {
-      if (status.contact_kinds[i] != ContactKind::kRobotEnvironment) continue;
-      const int frame = controller.contacts()[i].robot_frame;
-      const Eigen::Matrix3d& R = controller.robot_data().frame_rotation[frame];
-      Eigen::Vector3d f, m;
-      for (int k = 0; k < 3; ++k) {
-        f(k) = status.contact_wrenches[6 * i + k];
-        m(k) = status.contact_wrenches[6 * i + 3 + k];
-      }
-      const Eigen::Vector3d fl = R.transpose() * f, ml = R.transpose() * m;
-      ++soles;
-      EXPECT_GE(fl.z(), config.qp.min_normal_force_N - tol);
-      EXPECT_LE(std::abs(fl.x()), mu * fl.z() + tol);
-      EXPECT_LE(std::abs(fl.y()), mu * fl.z() + tol);
-      const double x_cop = -ml.y() / fl.z(), y_cop = ml.x() / fl.z();
-      EXPECT_GE(x_cop, box.x_min - tol);
-      EXPECT_LE(x_cop, box.x_max + tol);
-      EXPECT_GE(y_cop, box.y_min - tol);
-      EXPECT_LE(y_cop, box.y_max + tol);
-      at_an_edge += std::abs(x_cop - box.x_min) < 1e-4 || std::abs(x_cop - box.x_max) < 1e-4;
-    }
+    expect_soles_within_limits_now(controller, status, config, soles, at_an_edge);
     for (int j = 0; j < Model::kNumJoints; ++j) {
       EXPECT_LE(std::abs(cmd.joints[j].setpoint), Model::kJointLimits[j].effort_Nm + 1e-9);
     }
@@ -344,6 +352,7 @@ TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) 
   without.momentum_observer.enabled = false;
   without.base_orientation.enabled = false;
   without.standing_posture.enabled = false;
+  without.pelvis_tilt_feedback.enabled = false;
   auto a = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
   auto b = std::make_unique<Controller>(without);
   ASSERT_TRUE(a->init(seated_frame(0.0)));
@@ -402,6 +411,59 @@ TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) 
   EXPECT_EQ(same_before, k - standing_ticks) << "before standing, the same commands";
   EXPECT_GT(differ_standing, standing_ticks - 5) << "standing, other commands";
   EXPECT_GT(biased, standing_ticks / 2) << "the observer saw the model's error";
+}
+
+// Standing, the pelvis-tilt feedback's torques go onto the QP's answer at the hips and the
+// torso, and the QP's sole limits hold for the sum: the same run with and without it.
+TEST(ControllerTickStanding, ThePelvisTiltFeedbackActsAtHipsAndTorsoWithinTheSoleLimits) {
+  using pact::firmware::SitToStandState;
+  using J = Model::Joint;
+  const pact::firmware::ControllerConfig with;
+  pact::firmware::ControllerConfig without = with;
+  without.pelvis_tilt_feedback.enabled = false;
+  auto a = std::make_unique<Controller>(with);
+  auto b = std::make_unique<Controller>(without);
+  ASSERT_TRUE(a->init(seated_frame(0.0)));
+  ASSERT_TRUE(b->init(seated_frame(0.0)));
+  Commands cmd_a, cmd_b;
+  TickStatus status_a, status_b;
+  std::vector<std::array<double, Model::kNumJoints>> commands_b;
+  commands_b.reserve(10000);
+  const int ticks = 9000;
+  run_onto_the_feet(
+      *b, cmd_b, status_b,
+      [&] {
+        std::array<double, Model::kNumJoints> t{};
+        for (int j = 0; j < Model::kNumJoints; ++j) t[j] = cmd_b.joints[j].setpoint;
+        commands_b.push_back(t);
+      },
+      80.0, ticks);
+  int k = 0, standing_ticks = 0, hips_differ = 0, soles = 0, at_an_edge = 0;
+  double largest_change_Nm = 0.0;
+  run_onto_the_feet(
+      *a, cmd_a, status_a,
+      [&] {
+        const auto& sm = a->state_machine();
+        const bool up = sm.state() == SitToStandState::kLift &&
+                        status_a.time_s >= sm.state_entry_time_s() + sm.parameters().com_duration_s;
+        const auto& before = commands_b[k++];
+        if (!up) return;
+        ++standing_ticks;
+        expect_soles_within_limits_now(*a, status_a, with, soles, at_an_edge);
+        const double d = std::abs(cmd_a.joints[static_cast<int>(J::l_hip_pitch)].setpoint -
+                                  before[static_cast<int>(J::l_hip_pitch)]);
+        hips_differ += d > 1e-3;
+        for (int j = 0; j < Model::kNumJoints; ++j) {
+          largest_change_Nm =
+              std::max(largest_change_Nm, std::abs(cmd_a.joints[j].setpoint - before[j]));
+          EXPECT_LE(std::abs(cmd_a.joints[j].setpoint), Model::kJointLimits[j].effort_Nm + 1e-9);
+        }
+      },
+      80.0, ticks);
+  EXPECT_GT(standing_ticks, 1000) << "the run reached standing";
+  EXPECT_EQ(soles, 2 * standing_ticks);
+  EXPECT_GT(hips_differ, standing_ticks / 2) << "the feedback acts on the hips";
+  EXPECT_GT(largest_change_Nm, 0.1);
 }
 
 }  // namespace

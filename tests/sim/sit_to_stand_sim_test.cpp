@@ -3,8 +3,8 @@
 // ending after 3 s while the partner pulls (on a noisy sample, not on the mean pull, see
 // below), the robot leaving the seat, reaching state 4, raising its CoM to the lift's height
 // and staying up (also without the standing tasks), and the full stand-up of the nominal run,
-// of mass-error seed 6 and of seed 7 with sensor noise. Seeds 1, 3, 4 and 5 do not stand yet
-// (docs/simulation.md); state 1 ending on the mean pull is written down in a disabled test.
+// of mass-error seeds 1 and 6 and of seed 7 with sensor noise (all of seeds 1-20 stand,
+// docs/simulation.md); state 1 ending on the mean pull is written down in a disabled test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -194,15 +194,17 @@ void expect_stood_up(const RunSummary& r) {
   EXPECT_NEAR(r.final_com_height_m, r.final_com_height_ref_m, 0.02);
   EXPECT_LT(r.final_base_tilt_rad, 10.0 * M_PI / 180.0);  // standing (it leans while seated)
   EXPECT_TRUE(r.final_feet_only);
+  // A heel may end against the chair's front face, where the seated robot's heels start: a
+  // touch (3-17 N in the runs of docs/simulation.md), not a support.
+  EXPECT_LT(r.final_chair_force_feet_N, 25.0);
   EXPECT_LE(r.max_torque_over_limit_Nm, 0.0);
   EXPECT_TRUE(r.stood_up);
 }
 
-// With the standing tasks (the momentum observer, the base-orientation task and the standing
-// posture task, after the lift; on by default) the nominal run stands: 4.8 degrees of tilt at
-// 20 s, the CoM within 4.0 mm of its reference. So do mass-error seeds 2, 6 and 7, alone and
-// seed 7 with sensor noise (`pact_demo --robustness`, docs/simulation.md: seed 3 ends upright
-// but with a leg against the chair, 1, 4 and 5 16-18 degrees from upright).
+// With the standing tasks (the momentum observer, the base-orientation task, the standing
+// posture task and the pelvis-tilt feedback, after the lift; on by default) the nominal run
+// stands: 0.1 degrees of tilt at 20 s. So do mass-error seeds 1-20, and seed 7 with sensor
+// noise (docs/simulation.md). Seed 1 is the one that stood 18 degrees back before the feedback.
 TEST(SitToStandSim, StandsUpWithHelpWithinTwentySeconds) {
   expect_stood_up(pact::demo::run_sit_to_stand(run_for(20.0)));
 }
@@ -216,6 +218,10 @@ RunOptions with_mass_error_seed(unsigned seed) {
 
 TEST(SitToStandSim, WithMassErrorSeedSixItStandsUp) {
   expect_stood_up(pact::demo::run_sit_to_stand(with_mass_error_seed(6)));
+}
+
+TEST(SitToStandSim, WithMassErrorSeedOneItStandsUp) {
+  expect_stood_up(pact::demo::run_sit_to_stand(with_mass_error_seed(1)));
 }
 
 // The case: 5 % error on every link mass and the sensors' noise on, together.

@@ -155,9 +155,10 @@ int main(int argc, char** argv) {
   const Eigen::Isometry3d base = plant.base_pose(sim::Agent::kRobot);
   std::printf(
       "pact_can_emulator: robot at the end: base tilt %.2f deg, CoM z %.4f m, ground contacts "
-      "%d (on the feet %d), chair contacts %d (%.1f N)\n",
+      "%d (on the feet %d), chair contacts %d (on the feet %d; %.1f N)\n",
       std::acos(std::clamp(base.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI,
       plant.center_of_mass_m(sim::Agent::kRobot).z(), robot.ground_contacts,
-      robot.ground_contacts_feet, robot.chair_contacts, robot.chair_force_magnitude_N);
+      robot.ground_contacts_feet, robot.chair_contacts, robot.chair_contacts_feet,
+      robot.chair_force_magnitude_N);
   return 0;
 }

@@ -120,10 +120,10 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
               100.0 * r.alpha_negative_fraction_23, r.V_decay_rate_23_1_s);
   std::printf(
       "  peak hand x-force %.1f N; at the end %d ground contacts (%d on the soles), %d on the "
-      "chair (%.1f N): %s\n",
+      "chair (%.1f N; of them %d a heel against its front, %.1f N): %s\n",
       r.peak_hand_force_N, r.final_ground_contacts, r.final_ground_contacts_feet,
-      r.final_chair_contacts, r.final_chair_force_magnitude_N,
-      r.final_feet_only ? "feet only" : "NOT feet only");
+      r.final_chair_contacts, r.final_chair_force_magnitude_N, r.final_chair_contacts_feet,
+      r.final_chair_force_feet_N, r.final_feet_only ? "feet only" : "NOT feet only");
   std::printf(
       "  slip: thighs on the chair (states 1-2) up to %.3f m/s, feet (3-4) up to %.3f m/s\n",
       r.max_seat_slip_m_s, r.max_foot_slip_m_s);

@@ -28,6 +28,7 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
   e.controller.momentum_observer.enabled = o.standing_tasks;
   e.controller.base_orientation.enabled = o.standing_tasks;
   e.controller.standing_posture.enabled = o.standing_tasks;
+  e.controller.pelvis_tilt_feedback.enabled = o.standing_tasks;
   e.controller.period_s = e.plant.period_s;
   const Eigen::Isometry3d ra = sim::start_pose(e.scene, sim::Agent::kRobot, "l_upper_leg_contact");
   const Eigen::Isometry3d pa = sim::start_pose(e.scene, sim::Agent::kPartner, "l_sole");

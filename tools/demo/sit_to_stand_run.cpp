@@ -139,8 +139,10 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
     r.final_ground_contacts_feet = c.ground_contacts_feet;
     r.final_chair_contacts = c.chair_contacts;
     r.final_chair_force_magnitude_N = c.chair_force_magnitude_N;
+    r.final_chair_contacts_feet = c.chair_contacts_feet;
+    r.final_chair_force_feet_N = c.chair_force_feet_N;
     r.final_feet_only = c.ground_contacts > 0 && c.ground_contacts == c.ground_contacts_feet &&
-                        c.chair_contacts == 0;
+                        c.chair_contacts == c.chair_contacts_feet;
     r.at_lift_height =
         end.state == 4 && end.faults == 0 && std::abs(end.com_m[2] - end.com_desired_m[2]) < 0.02;
     // Standing is the whole criterion: also upright, and on the feet alone.

@@ -80,12 +80,16 @@ struct RunSummary {
   double alpha_negative_fraction_23 = 0.0;  // of ticks in states 2-3
   double V_decay_rate_23_1_s = 0.0;         // mean of -dV/dt / V over states 2-3
   double peak_hand_force_N = 0.0;
-  bool final_feet_only = false;  // at the end only the feet touch the ground (and not the chair)
+  // At the end only the feet touch the ground, and nothing but a foot the chair: a heel against
+  // its front face is standing, not sitting (the seated robot's heels start at that face).
+  bool final_feet_only = false;
   int final_ground_contacts = 0;
   int final_ground_contacts_feet = 0;  // of those, on a sole
   int final_chair_contacts = 0;
   // Their force's magnitude (a leg against the chair's front face too).
   double final_chair_force_magnitude_N = 0.0;
+  int final_chair_contacts_feet = 0;  // of the chair's, on a foot: the heels against its front
+  double final_chair_force_feet_N = 0.0;
   double max_foot_slip_m_s = 0.0;  // from state 3 on
   double max_seat_slip_m_s = 0.0;  // thighs on the chair, states 1-2, after 0.5 s
   std::uint32_t faults = 0;        // latched at the end

@@ -22,6 +22,10 @@ struct ContactSummary {
   int ground_contacts = 0;       // contact points with the ground this step
   int ground_contacts_feet = 0;  // of them, on a foot body
   int chair_contacts = 0;
+  // Of them, on a foot body: a heel against the chair's front face (the seated robot's heels
+  // are at it), which is not sitting. Their force's magnitude:
+  int chair_contacts_feet = 0;
+  double chair_force_feet_N = 0.0;
   double chair_normal_force_N = 0.0;  // world z: what the seat carries
   // The magnitude of the chair's whole force (a leg on its front face too).
   double chair_force_magnitude_N = 0.0;

@@ -195,7 +195,7 @@ void expect_stood_up(const RunSummary& r) {
   EXPECT_LT(r.final_base_tilt_rad, 10.0 * M_PI / 180.0);  // standing (it leans while seated)
   EXPECT_TRUE(r.final_feet_only);
   // A heel may end against the chair's front face, where the seated robot's heels start: a
-  // touch (3-17 N in the runs of docs/simulation.md), not a support.
+  // touch (0-19 N in the runs of docs/simulation.md), not a support.
   EXPECT_LT(r.final_chair_force_feet_N, 25.0);
   EXPECT_LE(r.max_torque_over_limit_Nm, 0.0);
   EXPECT_TRUE(r.stood_up);

@@ -7,8 +7,8 @@
 // Criteria, from pactd's binary log (what the firmware knew) and from the emulator's last line
 // (the plant's truth): states 1, 2, 3, 4 in order within 20 s; no fault on any tick; the final
 // CoM height within 2 cm of its reference; base tilt under 10 degrees; at the end only the feet
-// touch the ground and nothing but a heel against its front the chair; no torque command beyond
-// the joints' effort limits.
+// touch the ground and nothing but a heel the chair (against its front face, under 25 N); no
+// torque command beyond the joints' effort limits.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -105,19 +105,20 @@ TEST(PactdOverCan, SitToStandWithHelpMeetsTheDemosCriteria) {
   EXPECT_LE(worst_torque_ratio, 1.0 + 1e-6);
 
   // The plant's truth, as the emulator prints it at its exit.
-  double tilt_deg = 99.0, com_z_m = 0.0;
+  double tilt_deg = 99.0, com_z_m = 0.0, chair_N = -1.0;
   int ground = -1, feet = -1, chair = -1, chair_feet = -1;
   const std::size_t at = boards_out.find("robot at the end: ");
   ASSERT_NE(at, std::string::npos) << boards_out;
   ASSERT_EQ(std::sscanf(boards_out.c_str() + at,
                         "robot at the end: base tilt %lf deg, CoM z %lf m, ground contacts %d "
-                        "(on the feet %d), chair contacts %d (on the feet %d;",
-                        &tilt_deg, &com_z_m, &ground, &feet, &chair, &chair_feet),
-            6);
+                        "(on the feet %d), chair contacts %d (on the feet %d; %lf N)",
+                        &tilt_deg, &com_z_m, &ground, &feet, &chair, &chair_feet, &chair_N),
+            7);
   EXPECT_LT(tilt_deg, 10.0);
   EXPECT_GT(ground, 0);
   EXPECT_EQ(feet, ground) << "only the feet touch the ground";
   EXPECT_EQ(chair, chair_feet) << "nothing but a heel against its front touches the chair";
+  EXPECT_LT(chair_N, 25.0) << "a heel's touch, not a support (the demo's bound)";
   for (const std::string& p :
        {map_path, conf_path, log_path, base + ".emulator.out", base + ".pactd.out"}) {
     std::remove(p.c_str());

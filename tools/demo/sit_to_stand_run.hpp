@@ -81,7 +81,7 @@ struct RunSummary {
   double V_decay_rate_23_1_s = 0.0;         // mean of -dV/dt / V over states 2-3
   double peak_hand_force_N = 0.0;
   // At the end only the feet touch the ground, and nothing but a foot the chair: a heel against
-  // its front face is standing, not sitting (the seated robot's heels start at that face).
+  // its front face, under 25 N, is standing, not sitting (the seated robot's heels start there).
   bool final_feet_only = false;
   int final_ground_contacts = 0;
   int final_ground_contacts_feet = 0;  // of those, on a sole

@@ -133,14 +133,15 @@ struct ControllerConfig {
   SensorLimits sensor_limits{};
   // The standing tasks: these four act only in the final state once its CoM move has ended.
   // On by default, as a set (off: `--no-standing-tasks`): with them the robustness table's
-  // runs stand in 6 of 11, without them in none, but the one with the plant's solver at 100
+  // runs stand in 10 of 11, without them in none, but the one with the plant's solver at 100
   // iterations falls, where without them it holds (docs/simulation.md).
   MomentumObserverConfig momentum_observer{};
   BaseOrientationTask base_orientation{};
   PelvisTiltFeedback pelvis_tilt_feedback{};
   StandingPostureTask standing_posture{};
-  // The pelvis and posture tasks' weights rise linearly over this long once standing (0: at
-  // once). 0.5, 1 and 2 s each stood 6 of the 11 runs, at once 5 (docs/simulation.md).
+  // The pelvis and posture tasks' weights and the tilt feedback's torques rise linearly over
+  // this long once standing (0: at once). Before the feedback, 0.5, 1 and 2 s each stood 6 of
+  // the 11 runs, at once 5 (docs/simulation.md, twelfth session).
   double standing_tasks_ramp_s = 1.0;
   // Once standing, the arms' postural weight in the QP times this (1: as the other joints).
   // At 1 the QP held 17-20 N m on each shoulder roll, squeezing the bar: in the coupled model

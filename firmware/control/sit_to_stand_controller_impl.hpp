@@ -289,7 +289,7 @@ inline void SitToStandController<ModelH, ModelR>::pelvis_tilt_torque(
   offset(static_cast<int>(J::r_hip_pitch)) += u_pitch;
   offset(static_cast<int>(J::torso_pitch)) -= u_pitch;
   if (g.roll) {
-    // The signs that held in the plant; the three other sets tried rolled the robot over.
+    // The signs that held in the plant; with each of the three other sets tried it fell.
     const double u_roll = k * (-roll_rad - g.damping_s * omega(0));
     offset(static_cast<int>(J::l_hip_roll)) -= u_roll;
     offset(static_cast<int>(J::r_hip_roll)) -= u_roll;

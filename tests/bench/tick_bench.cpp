@@ -17,6 +17,7 @@
 
 #include "control/sit_to_stand_controller.hpp"
 #include "median_reporter.hpp"
+#include "onto_the_feet.hpp"
 #include "pact_icub_algorithms.hpp"
 #include "seated_sensor_frame.hpp"
 
@@ -120,6 +121,50 @@ void controller_tick(benchmark::State& state) {
   if (f.status.faults != 0) state.SkipWithError("controller faulted");
 }
 BENCHMARK(controller_tick)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(1.0);
+
+// The tick standing, where the QP on the feet runs with the standing tasks: driven there with
+// synthetic frames (onto_the_feet.hpp), 10 s of ticks, then timed further on; with and without
+// the pelvis-tilt feedback, whose torques shift the QP's limits.
+struct StandingFixture {
+  explicit StandingFixture(bool feedback) {
+    pact::firmware::ControllerConfig config;
+    config.pelvis_tilt_feedback.enabled = feedback;
+    controller = std::make_unique<Controller>(config);
+    controller->init(pact::test::seated_sensor_frame<Model>(0.0));
+    pact::test::run_onto_the_feet<Model>(
+        *controller, commands, status, [] {}, 80.0, k);
+  }
+  void tick() {
+    ++k;
+    controller->tick(pact::test::onto_the_feet_frame<Model>(*controller, status, k, 80.0), commands,
+                     status);
+  }
+  std::unique_ptr<Controller> controller;
+  Controller::Commands commands;
+  pact::firmware::TickStatus status;
+  int k = 10000;
+};
+
+void controller_tick_standing(benchmark::State& state, bool feedback) {
+  static StandingFixture with(true), without(false);
+  StandingFixture& f = feedback ? with : without;
+  const std::uint64_t failures_before = f.controller->qp_failures();
+  const int k_before = f.k;
+  timed(state, [&] { f.tick(); });
+  state.counters["qp_failed_pct"] =
+      100.0 * static_cast<double>(f.controller->qp_failures() - failures_before) /
+      std::max(1, f.k - k_before);
+  if (f.status.faults != 0) state.SkipWithError("controller faulted");
+  if (f.status.state != pact::firmware::SitToStandState::kLift) state.SkipWithError("not up");
+}
+BENCHMARK_CAPTURE(controller_tick_standing, with_tilt_feedback, true)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(controller_tick_standing, without_tilt_feedback, false)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->MinTime(1.0);
 
 void naive_dense(benchmark::State& state) {
   Fixture& f = fixture();

@@ -11,6 +11,7 @@
 
 #include "allocation_counter.hpp"
 #include "control/sit_to_stand_controller.hpp"
+#include "onto_the_feet.hpp"
 #include "pact_icub_algorithms.hpp"
 #include "seated_sensor_frame.hpp"
 
@@ -170,39 +171,12 @@ TEST_F(ControllerTick, AHandPullStartsTheCoMMove) {
 
 // On the feet the ankles may not ask more of a sole than its normal force can react inside the
 // CoP box (|tau| <= Fz * distance to the nearest edge); seated, they are not so limited.
-// Drives the tick from seated onto the feet with synthetic hand pulls and foot loads, calling
-// check() on every tick on the feet. The soles carry on_feet_N each there: light (10 N), the
-// soles' limits bind and the robot stays in state 3; over the state machine's 50 N it goes on
-// to state 4.
+// run_onto_the_feet (onto_the_feet.hpp) drives the tick from seated onto the feet with synthetic
+// hand pulls and foot loads, calling check() on every tick on the feet.
 template <typename Check>
 int run_onto_the_feet(Controller& controller, Commands& cmd, TickStatus& status, Check check,
                       double on_feet_N = 10.0, int ticks = 5000) {
-  using pact::firmware::SitToStandState;
-  using pact::hal::WrenchSite;
-  using FR = Model::FrameId;
-  Sensors s = seated_frame(0.0);
-  auto set_force = [&](WrenchSite site, FR frame, const Eigen::Vector3d& world) {
-    const Eigen::Vector3d local =
-        controller.robot_data().frame_rotation[static_cast<int>(frame)].transpose() * world;
-    s.robot.wrenches[static_cast<int>(site)].wrench = {local.x(), local.y(), local.z(), 0, 0, 0};
-  };
-  int checked = 0;
-  for (int k = 1; k <= ticks; ++k) {
-    s.time_s = 0.001 * k;
-    const bool on_feet = status.state >= SitToStandState::kTransferToFeet;
-    const double foot_N = k < 3100 ? 0.0 : on_feet ? on_feet_N : 80.0;
-    set_force(WrenchSite::kLeftHand, FR::l_hand_contact, {20.0, 0.0, 0.0});
-    set_force(WrenchSite::kRightHand, FR::r_hand_contact, {20.0, 0.0, 0.0});
-    set_force(WrenchSite::kLeftFoot, FR::l_sole, {0.0, 0.0, foot_N});
-    set_force(WrenchSite::kRightFoot, FR::r_sole, {0.0, 0.0, foot_N});
-    controller.tick(s, cmd, status);
-    if (status.faults != 0) return -1;
-    if (on_feet && status.state >= SitToStandState::kTransferToFeet) {
-      ++checked;
-      check();
-    }
-  }
-  return checked;
+  return pact::test::run_onto_the_feet<Model>(controller, cmd, status, check, on_feet_N, ticks);
 }
 
 // Expects each modelled sole's wrench of this tick inside its friction and CoP limits; counts

@@ -138,6 +138,12 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
     }
     std::printf("\n");
   }
+  std::printf("  controller tick per state, mean / max (us):");
+  for (int s = 0; s < 4; ++s) {
+    if (r.tick_count[s] > 0)
+      std::printf("  %d: %.1f / %.0f", s + 1, r.tick_mean_us[s], r.tick_max_us[s]);
+  }
+  std::printf("\n");
   std::printf("  real-time factor %.1f (%.1f s wall for %.1f s simulated)\n", r.real_time_factor,
               r.wall_time_s, o.duration_s);
   if (!out_dir.empty()) std::printf("  files in %s/: sit_to_stand.csv, *.png\n", out_dir.c_str());

@@ -208,8 +208,17 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     driver.command(sensors->partner, sensors->time_s, partner_cmd);
     backend.write_partner(partner_cmd);
     if (!ready) controller->raise_fault(firmware::kFaultNotInitialized);
+    const auto tick_start = std::chrono::steady_clock::now();
     controller->tick(*sensors, robot_cmd, status);
+    const double tick_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - tick_start)
+            .count();
     backend.write_robot(robot_cmd);
+    if (const int st = static_cast<int>(status.state); st >= 1 && st <= 4) {
+      summary.tick_mean_us[st - 1] += tick_us;  // a sum until the end of the run
+      summary.tick_max_us[st - 1] = std::max(summary.tick_max_us[st - 1], tick_us);
+      ++summary.tick_count[st - 1];
+    }
 
     if (status.faults != 0 && summary.first_fault_s < 0.0) summary.first_fault_s = sensors->time_s;
     TickRecord t{};
@@ -282,6 +291,9 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     backend.clock().sleep_until_ns((k + 1) * period_ns);
   }
   if (o.progress) std::fprintf(stderr, "\n");
+  for (int st = 0; st < 4; ++st) {
+    if (summary.tick_count[st] > 0) summary.tick_mean_us[st] /= summary.tick_count[st];
+  }
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.real_time_factor = summary.wall_time_s > 0.0 ? o.duration_s / summary.wall_time_s : 0.0;

@@ -96,6 +96,11 @@ struct RunSummary {
   std::uint64_t qp_failures = 0;   // ticks on the feet whose QP failed (last torque held)
   double first_fault_s = -1.0;     // when the safe state was entered, -1 if never
   double wall_time_s = 0.0;
+  // The controller's tick in each state, wall clock on this host (the plant's step not in it):
+  // seated the law alone, on the feet (states 3 and 4) with the QP.
+  std::array<double, 4> tick_mean_us{};
+  std::array<double, 4> tick_max_us{};
+  std::array<long, 4> tick_count{};
   double real_time_factor = 0.0;
   std::vector<TickRecord> records;
 };

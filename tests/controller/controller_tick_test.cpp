@@ -315,11 +315,35 @@ TEST(ControllerTickQp, AFailedSolveHoldsTheLastOptimalTorque) {
   EXPECT_GT(solved, 0) << "no solve finished";
 }
 
+// The commands of every tick on the feet of a run onto the feet (80 N on each sole) by a
+// controller built from config, and the state it ends in: the reference that a second run is
+// compared with, tick by tick.
+std::vector<std::array<double, Model::kNumJoints>> commands_on_the_feet(
+    const pact::firmware::ControllerConfig& config, int ticks,
+    pact::firmware::SitToStandState& end_state) {
+  auto controller = std::make_unique<Controller>(config);
+  EXPECT_TRUE(controller->init(seated_frame(0.0)));
+  Commands cmd;
+  TickStatus status;
+  std::vector<std::array<double, Model::kNumJoints>> commands;
+  commands.reserve(static_cast<std::size_t>(ticks) + 1000);  // reserved: no growth
+  run_onto_the_feet(
+      *controller, cmd, status,
+      [&] {
+        std::array<double, Model::kNumJoints> t{};
+        for (int j = 0; j < Model::kNumJoints; ++j) t[j] = cmd.joints[j].setpoint;
+        commands.push_back(t);
+      },
+      80.0, ticks);
+  end_state = status.state;
+  return commands;
+}
+
 // Standing (state 4 once its CoM move has ended) the momentum observer, the base-orientation
-// task and the standing posture task act, and nothing else changes: until then the commands are
-// those of a controller without them, bit for bit. The synthetic frame never moves, so the sensors'
-// momentum rate (160 N on the feet and 40 N forward on the hands against the robot's weight) is far
-// from what the model predicts: the observer's estimate must grow from zero.
+// task, the standing posture task and the pelvis-tilt feedback act, and nothing else changes: until
+// then the commands are those of a controller without them, bit for bit. The synthetic frame never
+// moves, so the sensors' momentum rate (160 N on the feet and 40 N forward on the hands against the
+// robot's weight) is far from what the model predicts: the observer's estimate must grow from zero.
 TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) {
   using pact::firmware::SitToStandState;
   pact::firmware::ControllerConfig without;
@@ -327,25 +351,12 @@ TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) 
   without.base_orientation.enabled = false;
   without.standing_posture.enabled = false;
   without.pelvis_tilt_feedback.enabled = false;
-  auto a = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
-  auto b = std::make_unique<Controller>(without);
-  ASSERT_TRUE(a->init(seated_frame(0.0)));
-  ASSERT_TRUE(b->init(seated_frame(0.0)));
-  Commands cmd_b;
-  TickStatus status_b;
-  std::vector<std::array<double, Model::kNumJoints>> before, standing;  // reserved: no growth
-  before.reserve(10000);
-  standing.reserve(10000);
   const int ticks = 9000;
-  run_onto_the_feet(
-      *b, cmd_b, status_b,
-      [&] {
-        std::array<double, Model::kNumJoints> t{};
-        for (int j = 0; j < Model::kNumJoints; ++j) t[j] = cmd_b.joints[j].setpoint;
-        before.push_back(t);
-      },
-      80.0, ticks);
-  ASSERT_EQ(status_b.state, SitToStandState::kLift);
+  SitToStandState end_b{};
+  const auto before = commands_on_the_feet(without, ticks, end_b);
+  ASSERT_EQ(end_b, SitToStandState::kLift);
+  auto a = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
+  ASSERT_TRUE(a->init(seated_frame(0.0)));
 
   Commands cmd;
   TickStatus status;
@@ -395,23 +406,14 @@ TEST(ControllerTickStanding, ThePelvisTiltFeedbackActsAtHipsAndTorsoWithinTheSol
   const pact::firmware::ControllerConfig with;
   pact::firmware::ControllerConfig without = with;
   without.pelvis_tilt_feedback.enabled = false;
-  auto a = std::make_unique<Controller>(with);
-  auto b = std::make_unique<Controller>(without);
-  ASSERT_TRUE(a->init(seated_frame(0.0)));
-  ASSERT_TRUE(b->init(seated_frame(0.0)));
-  Commands cmd_a, cmd_b;
-  TickStatus status_a, status_b;
-  std::vector<std::array<double, Model::kNumJoints>> commands_b;
-  commands_b.reserve(10000);
   const int ticks = 9000;
-  run_onto_the_feet(
-      *b, cmd_b, status_b,
-      [&] {
-        std::array<double, Model::kNumJoints> t{};
-        for (int j = 0; j < Model::kNumJoints; ++j) t[j] = cmd_b.joints[j].setpoint;
-        commands_b.push_back(t);
-      },
-      80.0, ticks);
+  SitToStandState end_b{};
+  const auto commands_b = commands_on_the_feet(without, ticks, end_b);
+  ASSERT_EQ(end_b, SitToStandState::kLift);
+  auto a = std::make_unique<Controller>(with);
+  ASSERT_TRUE(a->init(seated_frame(0.0)));
+  Commands cmd_a;
+  TickStatus status_a;
   int k = 0, standing_ticks = 0, hips_differ = 0, soles = 0, at_an_edge = 0;
   double largest_change_Nm = 0.0;
   run_onto_the_feet(

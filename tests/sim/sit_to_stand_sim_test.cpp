@@ -196,7 +196,7 @@ void expect_stood_up(const RunSummary& r) {
   EXPECT_TRUE(r.final_feet_only);
   // A heel may end against the chair's front face, where the seated robot's heels start: a
   // touch (0-19 N in the runs of docs/simulation.md), not a support.
-  EXPECT_LT(r.final_chair_force_feet_N, 25.0);
+  EXPECT_LT(r.final_chair_force_feet_N, pact::demo::kHeelTouchMax_N);
   EXPECT_LE(r.max_torque_over_limit_Nm, 0.0);
   EXPECT_TRUE(r.stood_up);
 }

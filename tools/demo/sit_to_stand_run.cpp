@@ -141,9 +141,6 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
     r.final_chair_force_magnitude_N = c.chair_force_magnitude_N;
     r.final_chair_contacts_feet = c.chair_contacts_feet;
     r.final_chair_force_feet_N = c.chair_force_feet_N;
-    // A heel may touch the chair's front face (the seated robot's heels start at it and the
-    // soles creep back about 0.15 mm/s standing), but not lean on it.
-    constexpr double kHeelTouchMax_N = 25.0;
     r.final_feet_only = c.ground_contacts > 0 && c.ground_contacts == c.ground_contacts_feet &&
                         c.chair_contacts == c.chair_contacts_feet &&
                         c.chair_force_feet_N < kHeelTouchMax_N;

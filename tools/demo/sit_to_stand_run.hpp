@@ -51,6 +51,10 @@ struct StateEntry {
   double time_s;
 };
 
+// A heel may touch the chair's front face at the end (the seated robot's heels start at it and
+// the soles creep back about 0.15 mm/s standing), but not lean on it: above this, not standing.
+inline constexpr double kHeelTouchMax_N = 25.0;
+
 struct RunSummary {
   std::vector<StateEntry> states;  // entry times, state 1 at 0
   // Each hand's measured world-x force averaged over the 50 ms before state 2 was entered (0

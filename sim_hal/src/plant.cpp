@@ -2,6 +2,8 @@
 // boards are in joint_board.hpp, the sensors in plant_sensors.cpp.
 #include "pact/sim/plant.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
 #include "joint_board.hpp"
@@ -165,16 +167,40 @@ void Plant::Impl::build_bar() {
   dMassSetCylinderTotal(&mass, scene.bar_mass_kg, 2, scene.bar_radius_m,
                         std::max(0.1, y_max - y_min + 0.1));
   dBodySetMass(bar, &mass);
+  const bool compliant = config.grip.stiffness_N_m > 0.0;
+  auto spring = [&](AgentSim& s, int frame) {
+    const FrameSpec& f = s.setup->model.frames[frame];
+    const int body = f.body;
+    const Eigen::Isometry3d Tb = body_frame_pose(s, body);
+    const Eigen::Vector3d p = Tb * table_pose(f.body_R_frame, f.body_p_frame_m).translation();
+    GripSpring g;
+    g.body = body;
+    const Eigen::Matrix3d Rb = detail::rotation_of(s.bodies[body]);
+    const Eigen::Matrix3d Ra = detail::rotation_of(bar);
+    g.body_point_m = Rb.transpose() * (p - vec(dBodyGetPosition(s.bodies[body])));
+    g.bar_point_m = Ra.transpose() * (p - vec(dBodyGetPosition(bar)));
+    g.bar_R_body = Ra.transpose() * Rb;
+    s.grips.push_back(g);
+  };
   auto weld = [&](AgentSim& s, int frame) {
     const int body = s.setup->model.frames[frame].body;
     dJointID j = dJointCreateFixed(world, nullptr);
     dJointAttach(j, s.bodies[body], bar);
     dJointSetFixed(j);
+    if (config.grip.stiffness_N_m > 0.0) {
+      const double h = step_s(), k = config.grip.stiffness_N_m, c = config.grip.damping_N_s_m;
+      dJointSetFixedParam(j, dParamERP, h * k / (h * k + c));
+      dJointSetFixedParam(j, dParamCFM, 1.0 / (h * k + c));
+    }
     dJointSetFeedback(j, &s.weld_feedback[s.welds.size()]);
     s.welds.push_back({j, body});
   };
   for (const Grasp& g : scene.grasps) {
-    weld(agents[1], g.robot_frame);
+    if (compliant) {
+      spring(agents[1], g.robot_frame);
+    } else {
+      weld(agents[1], g.robot_frame);
+    }
     weld(agents[0], g.partner_frame);
   }
 }
@@ -186,8 +212,20 @@ Plant::~Plant() = default;
 Plant::Impl::Impl(const Scene& s, const PlantConfig& c) : scene(s), config(c) {
   check_scene(scene.partner, "partner");
   check_scene(scene.robot, "robot");
-  if (!(config.period_s > 0.0) || config.substeps < 1) {
+  if (!(config.period_s > 0.0) || config.solver.substeps < 1) {
     throw std::invalid_argument("simulated plant: period and substeps must be positive");
+  }
+  if (config.solver.iterations < 1 || config.solver.threads < 1 ||
+      !(config.solver.sor_w > 0.0 && config.solver.sor_w < 2.0)) {
+    throw std::invalid_argument(
+        "simulated plant: solver iterations must be positive and the SOR factor in (0, 2)");
+  }
+  if (!(config.contact.stiffness_N_m > 0.0) || !(config.contact.damping_N_s_m >= 0.0) ||
+      !(config.grip.damping_N_s_m >= 0.0) || !(config.boards.coulomb_friction_Nm >= 0.0) ||
+      !(config.joints.drift_time_constant_s > 0.0) || !(config.joints.cfm >= 0.0)) {
+    throw std::invalid_argument(
+        "simulated plant: contact stiffness, drift time constant must be positive, damping and "
+        "CFM not negative");
   }
   for (const Grasp& g : scene.grasps) {
     if (g.robot_frame < 0 || g.partner_frame < 0 ||
@@ -201,16 +239,40 @@ Plant::Impl::Impl(const Scene& s, const PlantConfig& c) : scene(s), config(c) {
   env_space = dSimpleSpaceCreate(nullptr);
   contact_group = dJointGroupCreate(0);
   dWorldSetGravity(world, 0.0, 0.0, -9.81);
-  dWorldSetERP(world, config.joint_erp);
-  dWorldSetCFM(world, config.joint_cfm);
-  dWorldSetQuickStepNumIterations(world, config.solver_iterations);
+  const double h = step_s();
+  // ERP from the drift time constant, so that a joint's drift is corrected at the same rate
+  // whatever the step.
+  dWorldSetERP(world, std::min(1.0, h / config.joints.drift_time_constant_s));
+  dWorldSetCFM(world, config.joints.cfm);
+  dWorldSetQuickStepNumIterations(world, config.solver.iterations);
+  dWorldSetQuickStepW(world, config.solver.sor_w);
+  const ContactMaterial& m = config.contact;
+  contact_erp = h * m.stiffness_N_m / (h * m.stiffness_N_m + m.damping_N_s_m);
+  contact_cfm = 1.0 / (h * m.stiffness_N_m + m.damping_N_s_m);
   dWorldSetContactSurfaceLayer(world, 0.0005);
   dWorldSetContactMaxCorrectingVel(world, 0.5);
   dWorldSetAutoDisableFlag(world, 0);
+  if (config.solver.threads > 1) {  // islands in parallel: the two agents, once apart
+    threading = dThreadingAllocateMultiThreadedImplementation();
+    thread_pool = dThreadingAllocateThreadPool(static_cast<unsigned>(config.solver.threads), 0,
+                                               dAllocateFlagBasicData, nullptr);
+    if (threading == nullptr || thread_pool == nullptr) {
+      throw std::runtime_error("simulated plant: ODE's thread pool could not be made");
+    }
+    dThreadingThreadPoolServeMultiThreadedImplementation(thread_pool, threading);
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                         threading);
+    dWorldSetStepIslandsProcessingMaxThreadCount(world,
+                                                 static_cast<unsigned>(config.solver.threads));
+  }
   build_environment();
   build_agent(agents[0], scene.partner, 0);
   build_agent(agents[1], scene.robot, 1);
   build_bar();
+  for (const AgentSim& a : agents) {
+    rows_without_contacts +=
+        5L * static_cast<long>(a.hinges.size()) + 6L * static_cast<long>(a.welds.size());
+  }
   noise.seed(config.noise);
   for (AgentSim& a : agents) noise.draw_biases(a);
   for (AgentSim& a : agents) {
@@ -223,6 +285,12 @@ Plant::Impl::Impl(const Scene& s, const PlantConfig& c) : scene(s), config(c) {
 }
 
 Plant::Impl::~Impl() {
+  if (threading != nullptr) {
+    dThreadingImplementationShutdownProcessing(threading);
+    if (thread_pool != nullptr) dThreadingFreeThreadPool(thread_pool);
+    dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+    dThreadingFreeImplementation(threading);
+  }
   dJointGroupDestroy(contact_group);
   for (AgentSim& a : agents) dSpaceDestroy(a.space);  // and every geom in it
   dSpaceDestroy(env_space);
@@ -244,13 +312,43 @@ void Plant::Impl::update_joint_state(AgentSim& s) noexcept {
 }
 
 void Plant::Impl::apply_board_torques(AgentSim& s) noexcept {
+  const double h = step_s();
   for (int j = 0; j < static_cast<int>(s.hinges.size()); ++j) {
     const hal::JointCommand cmd =
         s.silent[j] ? hal::JointCommand{hal::JointMode::kDamping, 0.0, 1.0} : s.commands[j];
-    const double tau = s.boards[j].motor_torque_Nm(cmd, s.joint_q[j], s.joint_dq[j]);
+    JointBoard& b = s.boards[j];
+    const double tau = b.step_torque_Nm(cmd, s.joint_q[j], s.joint_dq[j], h);
     s.applied_Nm[j] = tau;
-    dJointAddHingeTorque(s.hinges[j],
-                         tau - config.boards.viscous_friction_Nm_s_rad * s.joint_dq[j]);
+    dJointAddHingeTorque(s.hinges[j], tau + b.friction_Nm(s.joint_dq[j]));
+  }
+}
+
+// The robot's compliant grips: a spring and a damper between each grasp point on the hand and
+// on the bar, linear and rotational, equal and opposite on the two bodies.
+void Plant::Impl::apply_grip_forces(AgentSim& s) noexcept {
+  const GripCompliance& c = config.grip;
+  for (GripSpring& g : s.grips) {
+    const dBodyID b = s.bodies[g.body];
+    dVector3 pb, vb, pa, va;
+    dBodyGetRelPointPos(b, g.body_point_m.x(), g.body_point_m.y(), g.body_point_m.z(), pb);
+    dBodyGetRelPointVel(b, g.body_point_m.x(), g.body_point_m.y(), g.body_point_m.z(), vb);
+    dBodyGetRelPointPos(bar, g.bar_point_m.x(), g.bar_point_m.y(), g.bar_point_m.z(), pa);
+    dBodyGetRelPointVel(bar, g.bar_point_m.x(), g.bar_point_m.y(), g.bar_point_m.z(), va);
+    const Eigen::Vector3d f =
+        c.stiffness_N_m * (vec(pa) - vec(pb)) + c.damping_N_s_m * (vec(va) - vec(vb));
+    // The rotation that takes the hand to where the bar holds it, as a rotation vector.
+    const Eigen::Matrix3d R_target = detail::rotation_of(bar) * g.bar_R_body;
+    const Eigen::AngleAxisd e(R_target * detail::rotation_of(b).transpose());
+    const Eigen::Vector3d w_rel = vec(dBodyGetAngularVel(bar)) - vec(dBodyGetAngularVel(b));
+    const Eigen::Vector3d t = c.rotational_stiffness_Nm_rad * e.angle() * e.axis() +
+                              c.rotational_damping_Nm_s_rad * w_rel;
+    dBodyAddForceAtPos(b, f.x(), f.y(), f.z(), pb[0], pb[1], pb[2]);
+    dBodyAddTorque(b, t.x(), t.y(), t.z());
+    dBodyAddForceAtPos(bar, -f.x(), -f.y(), -f.z(), pb[0], pb[1], pb[2]);
+    dBodyAddTorque(bar, -t.x(), -t.y(), -t.z());
+    g.force_N = f;
+    g.torque_Nm = t;
+    g.point_m = vec(pb);
   }
 }
 
@@ -258,23 +356,36 @@ void Plant::Impl::step() noexcept {
   // ODE's iterative solver shuffles constraints with one process-wide random state; each plant
   // keeps its own so that a run depends only on its inputs, however plants interleave.
   dRandSetSeed(solver_seed);
-  const double h = config.period_s / config.substeps;
-  for (AgentSim& a : agents) {
-    a.clear_accumulators();
-    a.samples_prev = a.samples_now;  // kept for the one-tick delay
-  }
-  for (int k = 0; k < config.substeps; ++k) {
+  const double h = step_s();
+  for (AgentSim& a : agents) a.samples_prev = a.samples_now;  // kept for the one-tick delay
+  const int substeps = config.solver.substeps;
+  for (int k = 0; k < substeps; ++k) {
+    // The sensors sample the last substep's forces, at the tick, as a sampling sensor does.
+    for (AgentSim& a : agents) a.clear_accumulators();
     for (AgentSim& a : agents) {
       update_joint_state(a);
       apply_board_torques(a);
+      apply_grip_forces(a);
     }
     contacts.clear();
+    const auto t0 = Clock::now();
     for (AgentSim& a : agents) {
       dSpaceCollide2(reinterpret_cast<dGeomID>(a.space), reinterpret_cast<dGeomID>(env_space), this,
                      &Impl::near_callback);
     }
-    dWorldQuickStep(world, h);
-    accumulate_wrenches(k == config.substeps - 1);
+    const auto t1 = Clock::now();
+    if (config.solver.stepper == Stepper::kExact) {
+      dWorldStep(world, h);
+    } else {
+      dWorldQuickStep(world, h);
+    }
+    const auto t2 = Clock::now();
+    cost.collide_s += std::chrono::duration<double>(t1 - t0).count();
+    cost.solve_s += std::chrono::duration<double>(t2 - t1).count();
+    ++cost.steps;
+    cost.contact_points += contacts.count;
+    cost.constraint_rows += rows_without_contacts + 3L * contacts.count;
+    accumulate_wrenches(k == substeps - 1);
     dJointGroupEmpty(contact_group);
   }
   solver_seed = dRandGetSeed();
@@ -333,6 +444,71 @@ Eigen::Vector3d Plant::center_of_mass_m(Agent a) const noexcept {
   }
   return sum / mass;
 }
+Eigen::Matrix<double, 6, 1> Plant::base_velocity(Agent a) const noexcept {
+  const dBodyID b = impl_->agents[static_cast<int>(a)].bodies[0];
+  Eigen::Matrix<double, 6, 1> v;
+  v << vec(dBodyGetLinearVel(b)), vec(dBodyGetAngularVel(b));
+  return v;
+}
+PlantCost Plant::cost() const noexcept {
+  return impl_->cost;
+}
+
+PlantState Plant::save_state() const {
+  PlantState st;
+  st.ticks = impl_->ticks;
+  auto save_body = [&](dBodyID b) {
+    std::array<double, 13> x{};
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* q = dBodyGetQuaternion(b);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    for (int i = 0; i < 3; ++i) {
+      x[i] = p[i];
+      x[7 + i] = v[i];
+      x[10 + i] = w[i];
+    }
+    for (int i = 0; i < 4; ++i) x[3 + i] = q[i];
+    st.bodies.push_back(x);
+  };
+  for (const AgentSim& a : impl_->agents) {
+    for (dBodyID b : a.bodies) save_body(b);
+    for (const JointBoard& j : a.boards) st.board_torque_Nm.push_back(j.torque_Nm());
+  }
+  if (impl_->bar != nullptr) save_body(impl_->bar);
+  return st;
+}
+
+void Plant::restore_state(const PlantState& st) {
+  std::size_t nb = impl_->bar != nullptr ? 1 : 0, nj = 0;
+  for (const AgentSim& a : impl_->agents) {
+    nb += a.bodies.size();
+    nj += a.boards.size();
+  }
+  if (st.bodies.size() != nb || st.board_torque_Nm.size() != nj) {
+    throw std::invalid_argument("simulated plant: a saved state of another scene");
+  }
+  std::size_t k = 0, j = 0;
+  auto restore_body = [&](dBodyID b) {
+    const std::array<double, 13>& x = st.bodies[k++];
+    dBodySetPosition(b, x[0], x[1], x[2]);
+    const dQuaternion q = {x[3], x[4], x[5], x[6]};
+    dBodySetQuaternion(b, q);
+    dBodySetLinearVel(b, x[7], x[8], x[9]);
+    dBodySetAngularVel(b, x[10], x[11], x[12]);
+  };
+  for (AgentSim& a : impl_->agents) {
+    for (dBodyID b : a.bodies) restore_body(b);
+    for (JointBoard& b : a.boards) b.set_torque_Nm(st.board_torque_Nm[j++]);
+  }
+  if (impl_->bar != nullptr) restore_body(impl_->bar);
+  impl_->ticks = st.ticks;
+  for (AgentSim& a : impl_->agents) {
+    impl_->update_joint_state(a);
+    a.imu_velocity_valid = false;
+  }
+}
+
 ContactSummary Plant::contacts(Agent a) const noexcept {
   return impl_->agents[static_cast<int>(a)].contact_summary;
 }

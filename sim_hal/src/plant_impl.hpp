@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <chrono>
 #include <random>
 #include <vector>
 
@@ -35,6 +36,18 @@ struct Weld {
   int body = -1;  // the agent body (ODE body 1 of the weld)
 };
 
+// A compliant grip applied as forces (GripCompliance): where the hand's grasp point sits in
+// its body and in the bar, and the body's orientation relative to the bar, at start.
+struct GripSpring {
+  int body = -1;
+  Eigen::Vector3d body_point_m = Eigen::Vector3d::Zero();  // from the body's CoM, body axes
+  Eigen::Vector3d bar_point_m = Eigen::Vector3d::Zero();   // from the bar's CoM, bar axes
+  Eigen::Matrix3d bar_R_body = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();    // on the hand this step, world axes
+  Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();  // about the grasp point
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();    // the grasp point, world
+};
+
 struct AgentSamples {
   std::vector<hal::JointSample> joints;
   std::array<hal::WrenchSample, hal::kNumWrenchSites> wrenches{};
@@ -58,8 +71,9 @@ struct AgentSim {
   dSpaceID space = nullptr;
   std::array<dJointFeedback, 8> weld_feedback{};
   std::vector<Weld> welds;
+  std::vector<GripSpring> grips;
 
-  // Per tick: summed wrench per site (world axes, torque about the site's frame origin).
+  // The last substep's wrench per site (world axes, torque about the site's frame origin).
   std::array<Eigen::Vector3d, hal::kNumWrenchSites> site_force{}, site_torque{};
   ContactSummary contact_summary{};
   Eigen::Vector3d imu_velocity_prev = Eigen::Vector3d::Zero();
@@ -115,6 +129,7 @@ struct Plant::Impl {
   void build_bar();
   void update_joint_state(AgentSim& s) noexcept;
   void apply_board_torques(AgentSim& s) noexcept;
+  void apply_grip_forces(AgentSim& s) noexcept;
   void step() noexcept;
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void collide(dGeomID a, dGeomID b) noexcept;
@@ -122,8 +137,16 @@ struct Plant::Impl {
   void sample_sensors(AgentSim& s) noexcept;
   Eigen::Isometry3d body_frame_pose(const AgentSim& s, int body) const noexcept;
 
+  double step_s() const noexcept { return config.period_s / config.solver.substeps; }
+
   Scene scene;
   PlantConfig config;
+  double contact_erp = 0.0, contact_cfm = 0.0;  // from the contact material and the step
+  long rows_without_contacts = 0;               // the hinges' and welds' constraint rows
+  PlantCost cost{};
+  dThreadingImplementationID threading = nullptr;
+  dThreadingThreadPoolID thread_pool = nullptr;
+  using Clock = std::chrono::steady_clock;
   dWorldID world = nullptr;
   dSpaceID env_space = nullptr;
   dJointGroupID contact_group = nullptr;

@@ -28,8 +28,8 @@ void Plant::Impl::collide(dGeomID a, dGeomID b) noexcept {
     dContact c{};
     c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
     c.surface.mu = scene.friction;
-    c.surface.soft_erp = config.contact_erp;
-    c.surface.soft_cfm = config.contact_cfm;
+    c.surface.soft_erp = contact_erp;
+    c.surface.soft_cfm = contact_cfm;
     c.geom = points[i];
     dJointID j = dJointCreateContact(world, contact_group, &c);
     dBodyID b1 = dGeomGetBody(points[i].g1), b2 = dGeomGetBody(points[i].g2);
@@ -113,6 +113,16 @@ void Plant::Impl::accumulate_wrenches(bool last_substep) noexcept {
     for (std::size_t w = 0; w < s.welds.size(); ++w) {
       add(s, s.welds[w].body, s.weld_feedback[w].f1, s.weld_feedback[w].t1);
     }
+    for (const GripSpring& g : s.grips) {
+      const int site = s.site_of_body[g.body];
+      if (site < 0) continue;
+      const FrameSpec& fs = s.setup->model.frames[s.setup->sites.wrench_frame[site]];
+      const Eigen::Vector3d o =
+          (body_frame_pose(s, fs.body) * table_pose(fs.body_R_frame, fs.body_p_frame_m))
+              .translation();
+      s.site_force[site] += g.force_N;
+      s.site_torque[site] += g.torque_Nm + (g.point_m - o).cross(g.force_N);
+    }
   }
 }
 
@@ -130,7 +140,6 @@ void Plant::Impl::sample_sensors(AgentSim& s) noexcept {
     x.valid = s.silent[j] == 0;
     x.fault_word = s.silent[j] ? hal::kDeviceLost : hal::kDeviceOk;
   }
-  const double inv_substeps = 1.0 / config.substeps;
   for (int site = 0; site < hal::kNumWrenchSites; ++site) {
     hal::WrenchSample& w = out.wrenches[site];
     const int frame = s.setup->sites.wrench_frame[site];
@@ -141,8 +150,8 @@ void Plant::Impl::sample_sensors(AgentSim& s) noexcept {
     const FrameSpec& fs = s.setup->model.frames[frame];
     const Eigen::Matrix3d R =
         (body_frame_pose(s, fs.body) * table_pose(fs.body_R_frame, fs.body_p_frame_m)).linear();
-    const Eigen::Vector3d f = R.transpose() * s.site_force[site] * inv_substeps;
-    const Eigen::Vector3d t = R.transpose() * s.site_torque[site] * inv_substeps;
+    const Eigen::Vector3d f = R.transpose() * s.site_force[site];
+    const Eigen::Vector3d t = R.transpose() * s.site_torque[site];
     for (int k = 0; k < 3; ++k) {
       w.wrench[k] = f(k) + s.force_bias[site][k] + noise.gauss(n.force_N);
       w.wrench[3 + k] = t(k) + noise.gauss(n.moment_Nm);

@@ -29,7 +29,10 @@ TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
       "sim.partner = opposing\n"
       "sim.mass_error = 0.05\n"
       "sim.noise = on\n"
-      "sim.one_tick_delay = true\n"
+      "sim.one_tick_delay = false\n"
+      "sim.stepper = quick\n"
+      "sim.substeps = 4\n"
+      "sim.solver_iterations = 200\n"
       "sim.lockstep = true\n";
   RuntimeConfig c;
   ConfigError e;
@@ -53,8 +56,23 @@ TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
   EXPECT_EQ(c.sim.partner, "opposing");
   EXPECT_DOUBLE_EQ(c.sim.mass_error, 0.05);
   EXPECT_TRUE(c.sim.noise);
-  EXPECT_TRUE(c.sim.one_tick_delay);
+  EXPECT_FALSE(c.sim.one_tick_delay);
+  EXPECT_TRUE(RuntimeConfig{}.sim.one_tick_delay) << "samples one tick old by default, as over CAN";
+  EXPECT_EQ(c.sim.stepper, "quick");
+  EXPECT_EQ(c.sim.substeps, 4);
+  EXPECT_EQ(c.sim.solver_iterations, 200);
   EXPECT_TRUE(c.sim.lockstep);
+}
+
+TEST(RuntimeConfig, ThePlantSolverKeysAreChecked) {
+  RuntimeConfig c;
+  ConfigError e;
+  EXPECT_FALSE(parse_runtime_config("sim.stepper = dantzig\n", "robot.conf", c, e));
+  EXPECT_EQ(e.key, "sim.stepper");
+  EXPECT_FALSE(parse_runtime_config("sim.substeps = 0\n", "robot.conf", c, e));
+  EXPECT_EQ(e.key, "sim.substeps");
+  EXPECT_FALSE(parse_runtime_config("sim.solver_iterations = -3\n", "robot.conf", c, e));
+  EXPECT_EQ(e.key, "sim.solver_iterations");
 }
 
 TEST(RuntimeConfig, TheCanBackendsKeysAreRead) {

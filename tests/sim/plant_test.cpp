@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "pact/sim/agent_model.hpp"
 #include "pact/sim/sit_to_stand_scene.hpp"
@@ -41,9 +42,16 @@ void hold_damped(pact::sim::Plant& p, Agent a, double damping) {
 }
 
 TEST(Plant, EncodersPutTheModelsFramesWhereTheBodiesAre) {
-  pact::sim::Plant plant(experiment_scene(), {});
+  const pact::sim::Scene scene = experiment_scene();
+  pact::sim::Plant plant(scene, {});
   hold_damped(plant, Agent::kRobot, 0.2);
-  hold_damped(plant, Agent::kPartner, 0.2);
+  // The partner stands held by its boards: damped only, it collapses onto the ground, and its
+  // hinges drift apart by millimetres in the fall at a 1 ms step (the drift goes with the
+  // step's square), which says nothing about the encoders.
+  std::array<pact::hal::JointCommand, kN> hold;
+  for (int j = 0; j < kN; ++j)
+    hold[j] = {pact::hal::JointMode::kPosition, scene.partner.pose.joints_rad[j], 0.0};
+  plant.set_commands(Agent::kPartner, hold.data(), kN);
   for (int k = 0; k < 300; ++k) plant.step();  // let both settle and move a little
   for (Agent a : {Agent::kRobot, Agent::kPartner}) {
     const Readout r = read(plant, a);
@@ -56,18 +64,29 @@ TEST(Plant, EncodersPutTheModelsFramesWhereTheBodiesAre) {
     m::forward_kinematics(q, d);
     for (int f = 0; f < Model::kNumFrames; ++f) {
       const Eigen::Isometry3d truth = plant.frame_pose(a, f);
-      // ODE's iterative solver lets hinges separate by a fraction of a millimetre; a wrong sign
-      // or offset anywhere in the chain would be off by centimetres.
+      // ODE lets hinges separate by a fraction of a millimetre; a wrong sign or offset anywhere
+      // in the chain would be off by centimetres.
       EXPECT_LT((d.frame_position_m[f] - truth.translation()).norm(), 2e-3)
-          << Model::kFrameNames[f];
-      EXPECT_LT((d.frame_rotation[f] - truth.linear()).norm(), 1e-2) << Model::kFrameNames[f];
+          << Model::kFrameNames[f] << " agent " << static_cast<int>(a);
+      EXPECT_LT((d.frame_rotation[f] - truth.linear()).norm(), 1e-2)
+          << Model::kFrameNames[f] << " agent " << static_cast<int>(a);
     }
   }
 }
 
+// Ideal boards (no torque lag, no friction) and fresh samples: the plant's own response.
+pact::sim::PlantConfig ideal_devices() {
+  pact::sim::PlantConfig c;
+  c.one_tick_delay = false;
+  c.boards.torque_lag_time_constant_s = 0.0;
+  c.boards.coulomb_friction_Nm = 0.0;
+  c.boards.viscous_friction_Nm_s_rad = 0.0;
+  return c;
+}
+
 TEST(Plant, APositiveTorqueTurnsTheJointPositively) {
   for (int sign : {-1, 1}) {
-    pact::sim::Plant plant(experiment_scene(), {});
+    pact::sim::Plant plant(experiment_scene(), ideal_devices());
     hold_damped(plant, Agent::kPartner, 1.0);
     std::array<pact::hal::JointCommand, kN> c;
     for (auto& x : c) x = {pact::hal::JointMode::kDamping, 0.0, 1.0};
@@ -129,8 +148,47 @@ TEST(Plant, SameInputsGiveTheSameRunBitForBit) {
     EXPECT_EQ(a.wrenches[s].wrench, b.wrenches[s].wrench);
 }
 
+// A plant restored from a saved state goes on as the saved one does: the state holds
+// everything that evolves (the replays of the convergence study rest on it). To round-off, not
+// bit for bit: ODE normalizes a quaternion when it is set.
+TEST(Plant, ARestoredStateGoesOnAsTheSavedOne) {
+  const pact::sim::Scene scene = experiment_scene();
+  pact::sim::Plant a(scene, {});
+  hold_damped(a, Agent::kRobot, 0.5);
+  hold_damped(a, Agent::kPartner, 0.5);
+  std::array<pact::hal::JointCommand, kN> c;
+  for (auto& x : c) x = {pact::hal::JointMode::kTorque, 1.0, 0.0};
+  a.set_commands(Agent::kRobot, c.data(), kN);
+  for (int k = 0; k < 100; ++k) a.step();
+  const pact::sim::PlantState saved = a.save_state();
+  pact::sim::Plant b(scene, {});
+  hold_damped(b, Agent::kPartner, 0.5);
+  b.set_commands(Agent::kRobot, c.data(), kN);
+  b.restore_state(saved);
+  EXPECT_EQ(b.time_s(), a.time_s());
+  for (int k = 0; k < 50; ++k) {
+    a.step();
+    b.step();
+  }
+  const Readout ra = read(a, Agent::kRobot), rb = read(b, Agent::kRobot);
+  for (int j = 0; j < kN; ++j) {
+    EXPECT_NEAR(ra.joints[j].position_rad, rb.joints[j].position_rad, 1e-9) << j;
+    EXPECT_NEAR(ra.joints[j].torque_Nm, rb.joints[j].torque_Nm, 1e-9) << j;
+  }
+  for (int s = 0; s < pact::hal::kNumWrenchSites; ++s) {
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_NEAR(ra.wrenches[s].wrench[k], rb.wrenches[s].wrench[k], 1e-6) << s << " " << k;
+    }
+  }
+  pact::sim::PlantState wrong = saved;
+  wrong.bodies.pop_back();
+  EXPECT_THROW(b.restore_state(wrong), std::invalid_argument);
+}
+
 TEST(Plant, NoiseIsThereOnlyWhenAskedForAndDelayShowsTheLastTick) {
   pact::sim::PlantConfig quiet, noisy, delayed;
+  quiet.one_tick_delay = false;
+  noisy.one_tick_delay = false;
   noisy.noise.enabled = true;
   delayed.one_tick_delay = true;
   pact::sim::Plant a(experiment_scene(), quiet), b(experiment_scene(), noisy),
@@ -157,8 +215,28 @@ TEST(Plant, NoiseIsThereOnlyWhenAskedForAndDelayShowsTheLastTick) {
   EXPECT_LT(diff, 5e-3);
 }
 
+// The board's torque loop: a commanded step reaches the link as a first-order lag, exact over
+// each step, and its gearbox's friction is on the link, not in the reported torque.
+TEST(Plant, TheBoardsTorqueFollowsItsCommandWithTheTorqueLoopsLag) {
+  pact::sim::PlantConfig cfg;
+  pact::sim::Plant plant(experiment_scene(), cfg);
+  hold_damped(plant, Agent::kPartner, 0.5);
+  std::array<pact::hal::JointCommand, kN> c;
+  for (auto& x : c) x = {pact::hal::JointMode::kTorque, 0.0, 0.0};
+  const int elbow = static_cast<int>(Model::Joint::l_elbow);
+  c[elbow].setpoint = 4.0;
+  plant.set_commands(Agent::kRobot, c.data(), kN);
+  const double tau_s = cfg.boards.torque_lag_time_constant_s;
+  ASSERT_GT(tau_s, 0.0);
+  for (int k = 1; k <= 5; ++k) {
+    plant.step();
+    const double expected = 4.0 * (1.0 - std::exp(-k * cfg.period_s / tau_s));
+    EXPECT_NEAR(plant.applied_torque_Nm(Agent::kRobot, elbow), expected, 1e-9) << "tick " << k;
+  }
+}
+
 TEST(Plant, ASilencedBoardReportsItselfLostAndStopsDriving) {
-  pact::sim::Plant plant(experiment_scene(), {});
+  pact::sim::Plant plant(experiment_scene(), ideal_devices());
   hold_damped(plant, Agent::kPartner, 0.5);
   std::array<pact::hal::JointCommand, kN> c;
   for (auto& x : c) x = {pact::hal::JointMode::kTorque, 5.0, 0.0};
@@ -194,6 +272,7 @@ TEST(Plant, TheSeatedRobotStartsOnTheChairWithoutADrop) {
   const Eigen::Vector3d sole0 =
       plant.frame_pose(Agent::kRobot, scene.robot.sites.wrench_frame[2]).translation();
   double first_feet_N = 0.0;
+  const int kContactLoaded = 20;  // ticks
   for (int k = 0; k < 200; ++k) {
     plant.step();
     const Readout r = read(plant, Agent::kRobot);
@@ -202,10 +281,11 @@ TEST(Plant, TheSeatedRobotStartsOnTheChairWithoutADrop) {
       feet += std::abs(r.wrenches[static_cast<int>(site)].wrench[2]);
     }
     if (k == 0) first_feet_N = feet;
-    if (k == 0) {
+    // The soft contact takes a few of its c / k = 10 ms to load.
+    if (k == kContactLoaded) {
       const auto c = plant.contacts(Agent::kRobot);
       EXPECT_GT(c.chair_normal_force_N, 0.3 * weight_N)
-          << "the chair carries the robot from the first step";
+          << "the chair carries the robot from its first few milliseconds";
       // The whole force's magnitude: at least its vertical part, and on a flat seat not much more.
       EXPECT_GE(c.chair_force_magnitude_N, c.chair_normal_force_N - 1e-9);
       EXPECT_LT(c.chair_force_magnitude_N, 1.2 * c.chair_normal_force_N);

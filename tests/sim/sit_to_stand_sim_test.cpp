@@ -1,10 +1,12 @@
-// The firmware's controller on the simulated plant, through the HAL, in lockstep. What holds
-// today: seated balancing with the bar held (also with model and sensor errors), state 1
-// ending after 3 s while the partner pulls (on a noisy sample, not on the mean pull, see
-// below), the robot leaving the seat, reaching state 4, raising its CoM to the lift's height
-// and staying up (also without the standing tasks), and the full stand-up of the nominal run,
-// of mass-error seeds 1 and 6 and of seed 7 with sensor noise (all of seeds 1-20 stand,
-// docs/simulation.md); state 1 ending on the mean pull is written down in a disabled test.
+// The firmware's controller on the simulated plant, through the HAL, in lockstep, on the
+// unconverged bench it was tuned on (demo::ExperimentOptions::unconverged_bench(): QuickStep at
+// 40 iterations, hard contacts, ideal boards, fresh samples, a partner that only moves, single
+// force samples; docs/simulation.md says why that bench is no measurement). What holds there:
+// seated balancing with the bar held (also with model and sensor errors), state 1 ending after
+// 3 s while the partner pulls (on a noisy sample, not on the pull), the robot leaving the seat,
+// reaching state 4, raising its CoM to the lift's height and staying there upright on its soles
+// (also without the standing tasks, and with mass errors and noise). The converged bench's
+// runs are in converged_bench_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,9 +23,16 @@ using pact::demo::RunOptions;
 using pact::demo::RunSummary;
 using pact::partner::PartnerMode;
 
-// A run of duration_s without per-tick records, from the experiment's defaults.
-RunOptions run_for(double duration_s) {
+// The experiment's defaults on the unconverged bench.
+RunOptions on_the_unconverged_plant() {
   RunOptions o;
+  o.experiment = pact::demo::ExperimentOptions::unconverged_bench();
+  return o;
+}
+
+// A run of duration_s without per-tick records.
+RunOptions run_for(double duration_s) {
+  RunOptions o = on_the_unconverged_plant();
   o.duration_s = duration_s;
   o.keep_records = false;
   return o;
@@ -62,37 +71,45 @@ TEST(SimExperiment, ARobotModelWithoutAPostureJointIsRefusedByName) {
   }
 }
 
-// The plant's solver accuracy is an experiment option (the robustness table varies it).
-TEST(SimExperiment, ThePlantSolverIterationsOptionReachesThePlant) {
+// The bench is an experiment option: the plant gets the one asked for, the converged default
+// unless told otherwise.
+TEST(SimExperiment, TheBenchOptionReachesThePlant) {
   const pact::demo::SimExperiment defaults = pact::demo::make_sim_experiment({});
-  EXPECT_EQ(defaults.plant.solver_iterations, pact::sim::PlantConfig{}.solver_iterations);
+  EXPECT_EQ(defaults.plant.solver.stepper, pact::sim::PlantConfig{}.solver.stepper);
+  EXPECT_EQ(defaults.plant.solver.substeps, pact::sim::PlantConfig{}.solver.substeps);
+  EXPECT_TRUE(defaults.plant.one_tick_delay);
   pact::demo::ExperimentOptions o;
-  o.plant_solver_iterations = 100;
-  EXPECT_EQ(pact::demo::make_sim_experiment(o).plant.solver_iterations, 100);
+  o.plant.solver = {pact::sim::Stepper::kQuick, 3, 100, 1.1};
+  o.plant.one_tick_delay = false;
+  const pact::demo::SimExperiment e = pact::demo::make_sim_experiment(o);
+  EXPECT_EQ(e.plant.solver.stepper, pact::sim::Stepper::kQuick);
+  EXPECT_EQ(e.plant.solver.substeps, 3);
+  EXPECT_EQ(e.plant.solver.iterations, 100);
+  EXPECT_DOUBLE_EQ(e.plant.solver.sor_w, 1.1);
+  EXPECT_FALSE(e.plant.one_tick_delay);
 }
 
-TEST(SitToStandSim, BalancesSeatedWithThePartnerHoldingTheBar) {
-  RunOptions o;
+TEST(SitToStandOnTheUnconvergedPlant, BalancesSeatedWithThePartnerHoldingTheBar) {
+  RunOptions o = on_the_unconverged_plant();
   o.experiment.partner = PartnerMode::kPassive;
   o.duration_s = 3.0;
   expect_balanced_seated(pact::demo::run_sit_to_stand(o));
 }
 
-TEST(SitToStandSim, BalancesSeatedWithFivePercentMassErrorAndSensorNoise) {
-  RunOptions o;
+TEST(SitToStandOnTheUnconvergedPlant, BalancesSeatedWithFivePercentMassErrorAndSensorNoise) {
+  RunOptions o = on_the_unconverged_plant();
   o.experiment.partner = PartnerMode::kPassive;
   o.duration_s = 3.0;
   o.experiment.robot_mass_error = 0.05;
-  o.experiment.sensor_noise = true;
+  o.experiment.plant.noise.enabled = true;
   expect_balanced_seated(pact::demo::run_sit_to_stand(o));
 }
 
 // The pull ramps from 2 s to 4 s; state 1 may end only after 3 s, on a tick where both hands'
 // samples exceed 10 N. The plant's force noise (about 20 N from tick to tick at 40 solver
-// iterations) gives such a tick at 3.13 s while the hands' mean pull is 0.6 and 2.5 N: the
-// disabled test below asks for the transition on the pull itself.
-TEST(SitToStandSim, TheHelpingPullStartsTheCoMMoveAfterThreeSeconds) {
-  RunOptions o;
+// iterations) gives such a tick at 3.1 s while the hands' mean pull is 0.6 and 2.5 N.
+TEST(SitToStandOnTheUnconvergedPlant, TheHelpingPullStartsTheCoMMoveAfterThreeSeconds) {
+  RunOptions o = on_the_unconverged_plant();
   o.duration_s = 4.0;
   const RunSummary r = pact::demo::run_sit_to_stand(o);
   ASSERT_GE(r.states.size(), 2u);
@@ -102,22 +119,8 @@ TEST(SitToStandSim, TheHelpingPullStartsTheCoMMoveAfterThreeSeconds) {
   EXPECT_GT(r.peak_hand_force_N, 10.0);
 }
 
-// Not yet: the partner's pull, averaged over the 50 ms before state 2, stays far below the
-// threshold the state machine compares single samples with (0.6 and 2.5 N against 10 N).
-// Filtering the state machine's forces (50 ms) delays state 2 to 9.8-10.9 s, after the
-// partner has yielded; with the threshold lowered to 2.5 N it comes at 3.5 s and the robot
-// falls in the lift (docs/simulation.md, "What the run rests on").
-TEST(SitToStandSim, DISABLED_StateOneEndsOnThePartnersPullNotOnSensorNoise) {
-  RunOptions o;
-  o.duration_s = 4.0;
-  const RunSummary r = pact::demo::run_sit_to_stand(o);
-  ASSERT_GE(r.states.size(), 2u);
-  for (int h = 0; h < 2; ++h)
-    EXPECT_GT(r.pull_before_lean_N[h], 0.8 * r.hand_pull_threshold_N) << "hand " << h;
-}
-
-TEST(SitToStandSim, WithHelpTheFeetTakeTheWeightAndStateThreeStarts) {
-  RunOptions o;
+TEST(SitToStandOnTheUnconvergedPlant, WithHelpTheFeetTakeTheWeightAndStateThreeStarts) {
+  RunOptions o = on_the_unconverged_plant();
   o.duration_s = 6.0;
   const RunSummary r = pact::demo::run_sit_to_stand(o);
   ASSERT_GE(r.states.size(), 3u);
@@ -169,7 +172,8 @@ void expect_up_and_holding(const RunSummary& r) {
 
 // The law without the standing tasks (they act only once up): it gets there and holds, its
 // pelvis 13.7 degrees back at 20 s.
-TEST(SitToStandSim, WithoutTheStandingTasksTheCoMReachesTheLiftHeightAndStaysThere) {
+TEST(SitToStandOnTheUnconvergedPlant,
+     WithoutTheStandingTasksTheCoMReachesTheLiftHeightAndStaysThere) {
   RunOptions o = run_for(14.0);
   o.experiment.standing_tasks = false;
   expect_up_and_holding(pact::demo::run_sit_to_stand(o));
@@ -177,36 +181,35 @@ TEST(SitToStandSim, WithoutTheStandingTasksTheCoMReachesTheLiftHeightAndStaysThe
 
 // With the scene's mass-error seed (7). Without the standing tasks it holds for all 7 seeds
 // (`pact_demo --robustness`, docs/simulation.md).
-TEST(SitToStandSim, WithoutTheStandingTasksMassErrorAndNoiseReachTheLiftHeightToo) {
+TEST(SitToStandOnTheUnconvergedPlant,
+     WithoutTheStandingTasksMassErrorAndNoiseReachTheLiftHeightToo) {
   RunOptions o = run_for(14.0);
   o.experiment.standing_tasks = false;
   o.experiment.robot_mass_error = 0.05;
-  o.experiment.sensor_noise = true;
+  o.experiment.plant.noise.enabled = true;
   expect_up_and_holding(pact::demo::run_sit_to_stand(o));
 }
 
-// The acceptance criteria of the stand-up (issue 4).
-void expect_stood_up(const RunSummary& r) {
+// What the stand-up reaches on the unconverged bench, over the verdict's final window
+// (kStandingWindow_s), on every tick: state 4 without fault at the lift height, upright, only
+// the soles on the ground and nothing but a heel on the chair. Not "stood": there the heels'
+// force against the chair's front face jumps over kHeelTouchMax_N on some ticks (39 of 2000 in
+// the nominal run), the old bench's contact noise, which the verdict does not average away.
+void expect_up_on_its_soles(const RunSummary& r) {
   ASSERT_EQ(r.states.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(r.states[k].state, k + 1);
   EXPECT_LT(r.states[3].time_s, 20.0);
   EXPECT_EQ(r.faults, 0u);
-  EXPECT_NEAR(r.final_com_height_m, r.final_com_height_ref_m, 0.02);
-  EXPECT_LT(r.final_base_tilt_rad, 10.0 * M_PI / 180.0);  // standing (it leans while seated)
-  EXPECT_TRUE(r.final_feet_only);
-  // A heel may end against the chair's front face, where the seated robot's heels start: a
-  // touch (0-19 N in the runs of docs/simulation.md), not a support.
-  EXPECT_LT(r.final_chair_force_feet_N, pact::demo::kHeelTouchMax_N);
+  EXPECT_TRUE(r.at_lift_height);
+  EXPECT_EQ(r.window_misses[2], 0) << "ticks tilted over the bound";
+  EXPECT_EQ(r.window_misses[3], 0) << "ticks touching with more than the soles";
   EXPECT_LE(r.max_torque_over_limit_Nm, 0.0);
-  EXPECT_TRUE(r.stood_up);
 }
 
 // With the standing tasks (the momentum observer, the base-orientation task, the standing
-// posture task and the pelvis-tilt feedback, after the lift; on by default) the nominal run
-// stands: 0.1 degrees of tilt at 20 s. So do mass-error seeds 1-20, and seed 7 with sensor
-// noise (docs/simulation.md). Seed 1 is the one that stood 18 degrees back before the feedback.
-TEST(SitToStandSim, StandsUpWithHelpWithinTwentySeconds) {
-  expect_stood_up(pact::demo::run_sit_to_stand(run_for(20.0)));
+// posture task and the pelvis-tilt feedback, after the lift; on by default).
+TEST(SitToStandOnTheUnconvergedPlant, RisesOntoItsSolesWithHelpWithinTwentySeconds) {
+  expect_up_on_its_soles(pact::demo::run_sit_to_stand(run_for(20.0)));
 }
 
 RunOptions with_mass_error_seed(unsigned seed) {
@@ -216,23 +219,23 @@ RunOptions with_mass_error_seed(unsigned seed) {
   return o;
 }
 
-TEST(SitToStandSim, WithMassErrorSeedSixItStandsUp) {
-  expect_stood_up(pact::demo::run_sit_to_stand(with_mass_error_seed(6)));
+TEST(SitToStandOnTheUnconvergedPlant, WithMassErrorSeedSixItRisesOntoItsSoles) {
+  expect_up_on_its_soles(pact::demo::run_sit_to_stand(with_mass_error_seed(6)));
 }
 
-TEST(SitToStandSim, WithMassErrorSeedOneItStandsUp) {
-  expect_stood_up(pact::demo::run_sit_to_stand(with_mass_error_seed(1)));
+TEST(SitToStandOnTheUnconvergedPlant, WithMassErrorSeedOneItRisesOntoItsSoles) {
+  expect_up_on_its_soles(pact::demo::run_sit_to_stand(with_mass_error_seed(1)));
 }
 
 // The issue's case: 5 % error on every link mass and the sensors' noise on, together.
-TEST(SitToStandSim, WithFivePercentMassErrorAndNoiseItStandsUpToo) {
+TEST(SitToStandOnTheUnconvergedPlant, WithFivePercentMassErrorAndNoiseItRisesOntoItsSolesToo) {
   RunOptions o = with_mass_error_seed(7);
-  o.experiment.sensor_noise = true;
-  expect_stood_up(pact::demo::run_sit_to_stand(o));
+  o.experiment.plant.noise.enabled = true;
+  expect_up_on_its_soles(pact::demo::run_sit_to_stand(o));
 }
 
-TEST(SitToStandSim, APassivePartnerNeverTriggersTheMove) {
-  RunOptions o;
+TEST(SitToStandOnTheUnconvergedPlant, APassivePartnerNeverTriggersTheMove) {
+  RunOptions o = on_the_unconverged_plant();
   o.experiment.partner = PartnerMode::kPassive;
   o.duration_s = 3.5;
   const RunSummary r = pact::demo::run_sit_to_stand(o);

@@ -89,7 +89,13 @@ HilRun run_hil(double duration_s, const emulator::FaultInjection& faults, double
   const socketcan::DeviceNames names{model::pact_icub::kJointNames.data(),
                                      model::pact_icub::kNumJoints};
   EXPECT_TRUE(socketcan::parse_bus_map(map_text, map_path, names, map, e)) << e.message;
-  demo::SimExperiment ex = demo::make_sim_experiment({});
+  // The boards answer every SYNC in real time, and the CAN bus delays the samples itself: the
+  // plant is the bench that keeps up at 1 kHz (QuickStep, fresh samples), not the converged
+  // one (1 ms of computing per tick on a 2-core host). What runs here is the CAN path and the
+  // faults; the controller's verdicts come from the converged bench (docs/simulation.md).
+  demo::ExperimentOptions bench;
+  bench.plant = sim::PlantConfig::unconverged_quickstep40();
+  demo::SimExperiment ex = demo::make_sim_experiment(bench);
   sim::Plant plant(ex.scene, ex.plant);
   emulator::EmulatorSettings es;
   es.rpdo_watchdog_syncs = 5;

@@ -123,7 +123,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "pact_can_emulator: --uncalibrated: %s\n", map_error.c_str());
     return 2;
   }
-  demo::SimExperiment e = demo::make_sim_experiment({});
+  // The boards answer every SYNC in real time, and the CAN bus delays the samples itself: the
+  // plant is the bench that keeps up at 1 kHz (QuickStep, fresh samples), not the converged
+  // one (1 ms of computing per tick on a 2-core host). What runs here is the CAN path and the
+  // faults; the controller's verdicts come from the converged bench (docs/simulation.md).
+  demo::ExperimentOptions bench;
+  bench.plant = sim::PlantConfig::unconverged_quickstep40();
+  demo::SimExperiment e = demo::make_sim_experiment(bench);
   sim::Plant plant(e.scene, e.plant);
   s.period_s = period_s;
   s.plant_step_s = e.plant.period_s;

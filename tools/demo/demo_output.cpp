@@ -58,6 +58,18 @@ bool write_csv(const RunSummary& run, const std::string& path) {
   return std::fclose(f) == 0;
 }
 
+std::string describe_plant(const sim::PlantConfig& p) {
+  char buf[160];
+  const bool quick = p.solver.stepper == sim::Stepper::kQuick;
+  int n = std::snprintf(buf, sizeof buf, "%s", quick ? "QuickStep" : "exact stepper");
+  if (quick) n += std::snprintf(buf + n, sizeof buf - n, " %d iterations", p.solver.iterations);
+  std::snprintf(buf + n, sizeof buf - n, ", %d substep%s, contact %.2g N/m %.2g N s/m, %s",
+                p.solver.substeps, p.solver.substeps == 1 ? "" : "s", p.contact.stiffness_N_m,
+                p.contact.damping_N_s_m,
+                p.one_tick_delay ? "samples one tick old" : "fresh samples");
+  return buf;
+}
+
 const char* stood_label(const RunSummary& r) {
   return r.stood_up ? "yes" : r.at_lift_height ? "lift" : "no";
 }
@@ -71,9 +83,8 @@ const char* threshold_basis(double tau_s, char (&buf)[32]) {
 void print_summary(const RunOptions& o, const RunSummary& r, const std::string& out_dir) {
   std::printf("sit-to-stand, %s controller, %s partner, %.1f s simulated%s",
               to_string(o.experiment.mode), partner::to_string(o.experiment.partner), o.duration_s,
-              o.experiment.sensor_noise ? ", sensor noise" : "");
-  if (o.experiment.plant_solver_iterations > 0)
-    std::printf(", plant solver %d iterations", o.experiment.plant_solver_iterations);
+              o.experiment.plant.noise.enabled ? ", sensor noise" : "");
+  std::printf(", plant: %s", describe_plant(o.experiment.plant).c_str());
   if (o.experiment.robot_mass_error > 0.0) {
     std::printf(", model mass error %.0f %% (seed %u)", o.experiment.robot_mass_error * 100.0,
                 o.experiment.robot_mass_error_seed);
@@ -94,8 +105,15 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
                             ? "did NOT stand up: up at the lift height, but not upright "
                               "on its feet alone"
                             : "did NOT stand up");
+  if (r.stood_from_s >= 0.0)
+    std::printf(" (every standing bound held from %.2f s to the end)", r.stood_from_s);
   if (r.time_to_stand_s >= 0.0)
     std::printf(" (CoM height within 2 cm at %.2f s)", r.time_to_stand_s);
+  std::printf(
+      "\n  final %.0f s, ticks off each standing bound: state 4 without fault %d, CoM height %d, "
+      "tilt %d, soles only %d, heels on the chair %d (of %d)",
+      kStandingWindow_s, r.window_misses[0], r.window_misses[1], r.window_misses[2],
+      r.window_misses[3], r.window_misses[4], r.window_ticks);
   std::printf("\n  final CoM height %.4f m, reference %.4f m (error %+.1f mm)\n",
               r.final_com_height_m, r.final_com_height_ref_m,
               1e3 * (r.final_com_height_m - r.final_com_height_ref_m));
@@ -146,6 +164,15 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
   std::printf("\n");
   std::printf("  real-time factor %.1f (%.1f s wall for %.1f s simulated)\n", r.real_time_factor,
               r.wall_time_s, o.duration_s);
+  const sim::PlantCost& pc = r.plant_cost;
+  if (pc.steps > 0) {
+    std::printf(
+        "  plant per physics step: %.0f us solving, %.0f us finding contacts; %.0f contact "
+        "points, %.0f constraint rows\n",
+        1e6 * pc.solve_s / pc.steps, 1e6 * pc.collide_s / pc.steps,
+        static_cast<double>(pc.contact_points) / pc.steps,
+        static_cast<double>(pc.constraint_rows) / pc.steps);
+  }
   if (!out_dir.empty()) std::printf("  files in %s/: sit_to_stand.csv, *.png\n", out_dir.c_str());
 }
 
@@ -197,8 +224,9 @@ int run_comparison(const RunOptions& base) {
     }
   }
   std::printf(
-      "stood: yes = upright on its feet alone at the lift height; lift = at the lift "
-      "height but not (tilted, or touching the chair); t_stand: CoM height within 2 cm\n");
+      "stood: yes = on every tick of the final 2 s upright on its soles alone at the lift "
+      "height; lift = at the lift height there but not upright or not on its soles alone; "
+      "t_stand: CoM height within 2 cm\n");
   return 0;
 }
 

@@ -8,6 +8,8 @@
 
 namespace pact::demo {
 
+// The plant's stepping and bench in one line, for summaries and tables.
+std::string describe_plant(const sim::PlantConfig& plant);
 bool write_csv(const RunSummary& run, const std::string& path);
 // A table's "stood" column: yes (upright on its feet alone at the lift height), lift (at the
 // height, not upright or not on its feet alone) or no.

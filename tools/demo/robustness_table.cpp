@@ -17,7 +17,6 @@ struct RobustnessCase {
   double mass_error;
   unsigned mass_seed;
   bool noise;
-  int solver_iterations;  // 0: the plant's default
 };
 
 void print_case(const RobustnessCase& c, bool tasks, const RunSummary& r) {
@@ -40,13 +39,11 @@ void print_case(const RobustnessCase& c, bool tasks, const RunSummary& r) {
 }  // namespace
 
 int run_robustness(const RunOptions& base) {
-  std::vector<RobustnessCase> cases = {{"nominal", 0.0, 7, false, 0},
-                                       {"sensor noise", 0.0, 7, true, 0}};
+  std::vector<RobustnessCase> cases = {{"nominal", 0.0, 7, false}, {"sensor noise", 0.0, 7, true}};
   for (unsigned seed = 1; seed <= 7; ++seed) {
-    cases.push_back({"mass 5 % seed " + std::to_string(seed), 0.05, seed, false, 0});
+    cases.push_back({"mass 5 % seed " + std::to_string(seed), 0.05, seed, false});
   }
-  cases.push_back({"mass 5 % seed 7 + noise", 0.05, 7, true, 0});
-  cases.push_back({"solver 100 iterations", 0.0, 7, false, 100});
+  cases.push_back({"mass 5 % seed 7 + noise", 0.05, 7, true});
 
   std::printf("%-24s %-5s %-5s %8s %8s %6s %6s %9s %-5s %6s %7s %13s\n", "case", "tasks", "stood",
               "fault_at", "tilt", "torso", "twist", "CoM_err", "feet", "chair", "state2",
@@ -62,8 +59,7 @@ int run_robustness(const RunOptions& base) {
       o.experiment.partner = partner::PartnerMode::kHelping;
       o.experiment.robot_mass_error = c.mass_error;
       o.experiment.robot_mass_error_seed = c.mass_seed;
-      o.experiment.sensor_noise = c.noise;
-      o.experiment.plant_solver_iterations = c.solver_iterations;
+      o.experiment.plant.noise.enabled = c.noise;
       o.experiment.standing_tasks = tasks;
       o.keep_records = false;
       o.progress = false;
@@ -79,7 +75,8 @@ int run_robustness(const RunOptions& base) {
   char buf[32];
   std::printf(
       "stood up in %d of %d runs, at the lift height (CoM within 2 cm, no fault) in %d.\n"
-      "stood: yes = upright (tilt < 10 deg) on its feet alone at the lift height; lift = at "
+      "stood: yes = on every tick of the final 2 s upright (tilt < 10 deg) on its soles alone at "
+      "the lift height; lift = at "
       "the height but not upright or not on its feet alone. torso: its pitch joint (< 0: bent "
       "back; the stop is -20 deg); twist: the largest torso or hip yaw; chair: the force of "
       "any chair contact at the end (a leg against its front face).\n"

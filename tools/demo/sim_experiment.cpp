@@ -17,12 +17,9 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
   so.bar = o.bar;
   SimExperiment e{
       sim::make_sit_to_stand_scene(sim::describe_agent<Model>(), sim::describe_agent<Model>(), so),
-      {},
+      o.plant,
       {},
       {}};
-  e.plant.noise.enabled = o.sensor_noise;
-  e.plant.one_tick_delay = o.one_tick_delay;
-  if (o.plant_solver_iterations > 0) e.plant.solver_iterations = o.plant_solver_iterations;
   e.controller.mode = o.mode;
   e.controller.bar_held = o.bar;
   e.controller.momentum_observer.enabled = o.standing_tasks;
@@ -40,11 +37,13 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
   // The helper's arms hold their own weight while they yield (the driver needs its boards' arm
   // stiffness to turn the arms' gravity torques into reference offsets).
   e.partner.arm_position_kp_Nm_rad = e.plant.boards.arm_position_kp_Nm_rad;
-  adapt_to_scene(e);
+  e.partner.position_kp_Nm_rad = e.plant.boards.position_kp_Nm_rad;
+  e.partner.pull_force_N = o.partner_pull_force_N;
+  adapt_to_scene(e, o);
   return e;
 }
 
-void adapt_to_scene(SimExperiment& e) {
+void adapt_to_scene(SimExperiment& e, const ExperimentOptions& o) {
   // The seated states hold the posture the scene seats the robot in (its feet drawn back, its
   // arms off their stops): the design note's, pulled back toward it by the postural PD, would
   // push the feet forward and the arms into their stops.
@@ -76,11 +75,7 @@ void adapt_to_scene(SimExperiment& e) {
   st.states[1].com_delta_m.x() = 0.05;
   st.feet_loaded_threshold_N = 80.0;
   st.states[3].com_delta_m.z() = 0.16;
-  // Single force samples, not the firmware's 50 ms average. This partner's pull averages 0.6
-  // and 2.5 N on the hands when state 1 ends, far under the 10 N threshold: a noisy sample of
-  // the plant's (about 20 N from tick to tick) ends it at 3.1 s. Averaged, state 1 would end at
-  // 10.9 s, long after the pull (docs/simulation.md, "What the run rests on").
-  st.force_filter_time_constant_s = 0.0;
+  if (o.force_filter_s >= 0.0) st.force_filter_time_constant_s = o.force_filter_s;
   // The QP's friction pyramid at half the plant's 1/3: the model's tangential forces on the soles
   // are off by tens of newtons (the bar's interaction is mispredicted, docs/simulation.md), and
   // at 0.3 the anchor sole slid 2.3 cm during the lift. The kinematic base estimate cannot see

@@ -16,14 +16,29 @@ struct ExperimentOptions {
   partner::PartnerMode partner = partner::PartnerMode::kHelping;
   double robot_mass_error = 0.0;       // the plant's links differ from the controller's model
   unsigned robot_mass_error_seed = 7;  // which links are the heavier (sit_to_stand_scene.hpp)
-  bool sensor_noise = false;
-  bool one_tick_delay = false;
   bool bar = true;
   // The controller's standing tasks (momentum observer and base orientation) after the lift.
   bool standing_tasks = true;
-  // The plant's QuickStep iterations per substep (0: PlantConfig's default). More iterations
-  // solve the contact and weld forces more exactly: the run should not depend on it.
-  int plant_solver_iterations = 0;
+  // The bench: the plant's solver, contacts, joint boards, sensor noise and delay.
+  sim::PlantConfig plant{};
+  // The helping partner's force lead at each hand (PartnerDriverConfig::pull_force_N): 45 N
+  // asked, of which 15-25 N reach the robot's hands (its legs carry no lead, and its loops'
+  // damping and the bar take the rest), over the 10 N the state machine waits for.
+  double partner_pull_force_N = 45.0;
+  // The state machine's force filter (s); < 0: the firmware's (50 ms).
+  double force_filter_s = -1.0;
+
+  // The bench the stand-up was first tuned on, whole: its plant
+  // (sim::PlantConfig::unconverged_quickstep40()), a partner that only moves, and the state
+  // machine on single force samples. State 1 ended there on the plant's force noise: kept only
+  // for the stand-up tests made on it, until the controller is made for the converged bench.
+  static ExperimentOptions unconverged_bench() {
+    ExperimentOptions o;
+    o.plant = sim::PlantConfig::unconverged_quickstep40();
+    o.partner_pull_force_N = 0.0;
+    o.force_filter_s = 0.0;
+    return o;
+  }
 };
 
 struct SimExperiment {
@@ -37,6 +52,6 @@ SimExperiment make_sim_experiment(const ExperimentOptions& options);
 // The state machine's design-note values adapted to this model and the scene (called by
 // make_sim_experiment). Throws std::invalid_argument, naming the joint, if the robot's model
 // lacks a joint whose seated angle it takes.
-void adapt_to_scene(SimExperiment& e);
+void adapt_to_scene(SimExperiment& e, const ExperimentOptions& options = {});
 
 }  // namespace pact::demo

@@ -141,13 +141,33 @@ void summarize(const sim::Plant& plant, RunSummary& r, const std::vector<TickRec
     r.final_chair_force_magnitude_N = c.chair_force_magnitude_N;
     r.final_chair_contacts_feet = c.chair_contacts_feet;
     r.final_chair_force_feet_N = c.chair_force_feet_N;
-    r.final_feet_only = c.ground_contacts > 0 && c.ground_contacts == c.ground_contacts_feet &&
-                        c.chair_contacts == c.chair_contacts_feet &&
-                        c.chair_force_feet_N < kHeelTouchMax_N;
-    r.at_lift_height =
-        end.state == 4 && end.faults == 0 && std::abs(end.com_m[2] - end.com_desired_m[2]) < 0.02;
-    // Standing is the whole criterion: also upright, and on the feet alone.
-    r.stood_up = r.at_lift_height && end.base_tilt_rad < 10.0 * M_PI / 180.0 && r.final_feet_only;
+    r.final_feet_only = end.soles_only && end.chair_force_feet_N < kHeelTouchMax_N;
+    // The verdicts hold over the final window, on every tick, not on the last sample.
+    const auto lifted = [](const TickRecord& t) {
+      return t.state == 4 && t.faults == 0 &&
+             std::abs(t.com_m[2] - t.com_desired_m[2]) < kStandingComError_m;
+    };
+    const auto standing = [&](const TickRecord& t) {
+      return lifted(t) && t.base_tilt_rad < kStandingTiltMax_rad && t.soles_only &&
+             t.chair_force_feet_N < kHeelTouchMax_N;
+    };
+    const double window_start_s = end.time_s - kStandingWindow_s + 0.5 * dt;
+    bool lifted_all = rec.front().time_s <= window_start_s;
+    for (std::size_t k = rec.size(); k-- > 0 && rec[k].time_s >= window_start_s;) {
+      const TickRecord& t = rec[k];
+      lifted_all = lifted_all && lifted(t);
+      ++r.window_ticks;
+      r.window_misses[0] += t.state == 4 && t.faults == 0 ? 0 : 1;
+      r.window_misses[1] += std::abs(t.com_m[2] - t.com_desired_m[2]) < kStandingComError_m ? 0 : 1;
+      r.window_misses[2] += t.base_tilt_rad < kStandingTiltMax_rad ? 0 : 1;
+      r.window_misses[3] += t.soles_only ? 0 : 1;
+      r.window_misses[4] += t.chair_force_feet_N < kHeelTouchMax_N ? 0 : 1;
+    }
+    r.at_lift_height = lifted_all;
+    std::size_t first = rec.size();
+    while (first > 0 && standing(rec[first - 1])) --first;
+    if (first < rec.size()) r.stood_from_s = rec[first].time_s;
+    r.stood_up = r.stood_from_s >= 0.0 && r.stood_from_s <= window_start_s;
     double t4 = -1.0;
     for (const StateEntry& e : r.states) {
       if (e.state == 4) t4 = e.time_s;
@@ -211,6 +231,12 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - tick_start)
             .count();
     backend.write_robot(robot_cmd);
+    if (ReplayLog* log = o.replay_log) {
+      log->joints = kN;
+      if (k % log->snapshot_every_ticks == 0) log->snapshots.push_back(plant.save_state());
+      log->robot.insert(log->robot.end(), robot_cmd.joints.begin(), robot_cmd.joints.end());
+      log->partner.insert(log->partner.end(), partner_cmd.joints.begin(), partner_cmd.joints.end());
+    }
     if (const int st = static_cast<int>(status.state); st >= 1 && st <= 4) {
       summary.tick_mean_us[st - 1] += tick_us;  // a sum until the end of the run
       summary.tick_max_us[st - 1] = std::max(summary.tick_max_us[st - 1], tick_us);
@@ -262,6 +288,9 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
       }
     }
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
+    t.soles_only = c.ground_contacts > 0 && c.ground_contacts == c.ground_contacts_feet &&
+                   c.chair_contacts == c.chair_contacts_feet;
+    t.chair_force_feet_N = c.chair_force_feet_N;
     t.chair_force_N = c.chair_normal_force_N;
     t.chair_force_magnitude_N = c.chair_force_magnitude_N;
     const Eigen::Isometry3d base = plant.base_pose(sim::Agent::kRobot);
@@ -295,6 +324,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.real_time_factor = summary.wall_time_s > 0.0 ? o.duration_s / summary.wall_time_s : 0.0;
   summary.qp_failures = controller->qp_failures();
+  summary.plant_cost = plant.cost();
   summarize(plant, summary, records);
   if (o.keep_records) summary.records = std::move(records);
   return summary;

@@ -9,16 +9,28 @@
 #include <vector>
 
 #include "control/partner_aware_law.hpp"
+#include "pact/sim/plant.hpp"
 #include "partner/partner_driver.hpp"
 #include "sim_experiment.hpp"
 
 namespace pact::demo {
 
+// What an open-loop replay of a run needs (plant_study.hpp): every tick's commands to both
+// agents, and the plant's state every snapshot_every_ticks ticks, before that tick's step.
+struct ReplayLog {
+  int snapshot_every_ticks = 50;
+  int joints = 0;                        // per agent
+  std::vector<hal::JointCommand> robot;  // tick-major: tick k's at [k * joints, ...)
+  std::vector<hal::JointCommand> partner;
+  std::vector<sim::PlantState> snapshots;  // snapshot i before tick i * snapshot_every_ticks
+};
+
 struct RunOptions {
-  ExperimentOptions experiment;  // modes, model error, sensor imperfections, bar
+  ExperimentOptions experiment;  // modes, model error, the bench, bar
   double duration_s = 20.0;
   bool keep_records = true;
-  bool progress = false;  // a progress line on stderr
+  bool progress = false;            // a progress line on stderr
+  ReplayLog* replay_log = nullptr;  // if given, filled for replays
 };
 
 // One tick, as logged and plotted.
@@ -44,6 +56,8 @@ struct TickRecord {
   double base_pitch_rad;         // signed (base_lean.hpp): < 0 the pelvis leans back
   double sole_x_m;               // true mean x of the two sole frames: where the support is
   std::array<double, 3> hand_m;  // true mean position of the robot's two hand frames (the bar)
+  bool soles_only;               // the ground touches only the soles, the chair only a heel
+  double chair_force_feet_N;     // the heels' force against the chair's front face
 };
 
 struct StateEntry {
@@ -51,8 +65,14 @@ struct StateEntry {
   double time_s;
 };
 
-// A heel may touch the chair's front face at the end (the seated robot's heels start at it and
-// the soles creep back about 0.15 mm/s standing), but not lean on it: above this, not standing.
+// What "stood" means, one definition for the summary, the tables and the tests: over the run's
+// final kStandingWindow_s, on every tick, the robot is in state 4 with no fault, its CoM height
+// within kStandingComError_m of the reference, its pelvis tilted under kStandingTiltMax_rad,
+// only its soles on the ground, and nothing on the chair but a heel against its front face
+// under kHeelTouchMax_N (the seated robot's heels start at that face).
+inline constexpr double kStandingWindow_s = 2.0;
+inline constexpr double kStandingComError_m = 0.02;
+inline constexpr double kStandingTiltMax_rad = 10.0 * 3.14159265358979323846 / 180.0;
 inline constexpr double kHeelTouchMax_N = 25.0;
 
 struct RunSummary {
@@ -63,8 +83,15 @@ struct RunSummary {
   std::array<double, 2> pull_before_lean_N{};
   double hand_pull_threshold_N = 0.0;         // the state machine's, for comparison
   double force_filter_time_constant_s = 0.0;  // and its forces' filter (0: single samples)
-  bool at_lift_height = false;    // in state 4 at the end, no fault, CoM height within 2 cm
-  bool stood_up = false;          // and upright (tilt < 10 degrees), on the feet alone
+  // Over the final kStandingWindow_s, on every tick: in state 4, no fault, CoM height within
+  // kStandingComError_m (at_lift_height); and also upright and on the soles alone (stood_up).
+  bool at_lift_height = false;
+  bool stood_up = false;
+  double stood_from_s = -1.0;  // from this tick on, every tick met the standing bounds
+  // Of the final window's ticks, how many broke each bound: not in state 4 or a fault, the CoM
+  // height, the tilt, a contact other than the soles (and heels on the chair), the heels' force.
+  std::array<int, 5> window_misses{};
+  int window_ticks = 0;
   double time_to_stand_s = -1.0;  // entry of state 4 plus its CoM move
   double final_com_height_m = 0.0;
   double final_com_height_ref_m = 0.0;
@@ -106,6 +133,7 @@ struct RunSummary {
   std::array<double, 4> tick_max_us{};
   std::array<long, 4> tick_count{};
   double real_time_factor = 0.0;
+  sim::PlantCost plant_cost{};  // where the plant's time went
   std::vector<TickRecord> records;
 };
 

@@ -125,6 +125,17 @@ std::string apply(std::string_view key, std::string_view v, RuntimeConfig& c) {
     if (!parse_bool(v, c.sim.noise)) return "expected true or false";
   } else if (key == "sim.one_tick_delay") {
     if (!parse_bool(v, c.sim.one_tick_delay)) return "expected true or false";
+  } else if (key == "sim.stepper") {
+    if (!one_of(v, {"exact", "quick"})) {
+      return "expected exact or quick, got '" + std::string(v) + "'";
+    }
+    c.sim.stepper = std::string(v);
+  } else if (key == "sim.substeps") {
+    if (!parse_int(v, 1, 64, n)) return "expected an integer 1..64 (physics steps per tick)";
+    c.sim.substeps = static_cast<int>(n);
+  } else if (key == "sim.solver_iterations") {
+    if (!parse_int(v, 1, 10000, n)) return "expected an integer 1..10000 (QuickStep sweeps)";
+    c.sim.solver_iterations = static_cast<int>(n);
   } else if (key == "sim.lockstep") {
     if (!parse_bool(v, c.sim.lockstep)) return "expected true or false";
   } else if (key == "can.map") {
@@ -201,7 +212,10 @@ const char* runtime_config_keys() {
          "  sim.partner = helping              helping | passive | opposing\n"
          "  sim.mass_error = 0                 plant-side link mass error (fraction)\n"
          "  sim.noise = false                  sensor noise and bias\n"
-         "  sim.one_tick_delay = false         sensors one tick late\n"
+         "  sim.one_tick_delay = true          sensors one tick old, as over CAN\n"
+         "  sim.stepper = exact                exact (dWorldStep) | quick (dWorldQuickStep)\n"
+         "  sim.substeps = 1                   physics steps per tick, 1..64\n"
+         "  sim.solver_iterations = 40         QuickStep's sweeps per step, 1..10000\n"
          "  sim.lockstep = false               run on the plant's clock, as fast as it computes\n"
          "  can.map =                          the CAN bus map (backend = socketcan)\n"
          "  can.lost_after_ticks = 2           ticks without a device's PDO before it is lost\n"

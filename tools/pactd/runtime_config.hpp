@@ -23,8 +23,12 @@ struct SimBackendSettings {
   std::string partner = "helping";  // helping, passive, opposing (allowed at init)
   double mass_error = 0.0;          // fraction, plant side
   bool noise = false;
-  bool one_tick_delay = false;
+  bool one_tick_delay = true;  // samples one tick old, as over a CAN bus
   bool lockstep = false;  // true: the plant's clock (as fast as it computes); false: wall clock
+  // The plant's solver (sim_hal's SolverConfig); empty or 0: the plant's converged default.
+  std::string stepper;  // exact | quick (allowed at init)
+  int substeps = 0;
+  int solver_iterations = 0;
 };
 
 struct CanBackendConfig {

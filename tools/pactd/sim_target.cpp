@@ -62,8 +62,12 @@ std::unique_ptr<Target> make_sim_target(const daemon::RuntimeConfig& c, hal::Clo
     return nullptr;
   }
   o.robot_mass_error = c.sim.mass_error;
-  o.sensor_noise = c.sim.noise;
-  o.one_tick_delay = c.sim.one_tick_delay;
+  o.plant.noise.enabled = c.sim.noise;
+  o.plant.one_tick_delay = c.sim.one_tick_delay;
+  if (c.sim.stepper == "quick") o.plant.solver.stepper = sim::Stepper::kQuick;
+  if (c.sim.stepper == "exact") o.plant.solver.stepper = sim::Stepper::kExact;
+  if (c.sim.substeps > 0) o.plant.solver.substeps = c.sim.substeps;
+  if (c.sim.solver_iterations > 0) o.plant.solver.iterations = c.sim.solver_iterations;
   o.standing_tasks = c.standing_tasks;
   demo::SimExperiment e = demo::make_sim_experiment(o);
   if (c.force_filter_s >= 0.0)

@@ -68,6 +68,17 @@ struct PartnerDriverConfig {
   // kp; 0: plain follow). Plain, the references follow the arms' sag under gravity, as the
   // torso's did: a helper carries its own arms.
   double arm_position_kp_Nm_rad = 0.0;
+  // The helper pulls with a force, not only with a motion: its position references lead the
+  // pull's posture by tau / kp, tau = J^T f the torques that make each hand push the bar with
+  // f = pull_force_N toward the partner (-x of its level left sole: it faces the robot). A
+  // position-controlled
+  // helper that only moves pulls with whatever its loops' tracking error gives, which the
+  // robot's yielding arms keep near zero. Ramped in over pull_force_ramp_s from start_s
+  // (minimum jerk) and held until the arms yield. Needs both boards' stiffnesses (> 0); 0 N: no
+  // force lead.
+  double pull_force_N = 0.0;
+  double pull_force_ramp_s = 0.5;
+  double position_kp_Nm_rad = 0.0;  // the boards' kp of the non-arm joints (torso)
 };
 
 template <typename Model>
@@ -116,6 +127,12 @@ class PartnerDriver {
                           t_s >= config_.release_s;
     if (!yielding) {
       held_ = reference_.sample(t_s).position;
+      if (config_.mode == PartnerMode::kHelping && config_.pull_force_N > 0.0) {
+        const double ramp = std::clamp(
+            (t_s - config_.start_s) / std::max(config_.pull_force_ramp_s, 1e-3), 0.0, 1.0);
+        const double s = ramp * ramp * ramp * (10.0 - 15.0 * ramp + 6.0 * ramp * ramp);
+        pull_lead(partner, s * config_.pull_force_N);
+      }
     } else {
       const double dt_s = std::clamp(t_s - last_time_s_, 0.0, 0.01);
       const double a = std::min(1.0, dt_s / std::max(config_.release_time_constant_s, 1e-3));
@@ -125,7 +142,10 @@ class PartnerDriver {
       }
     }
     last_time_s_ = t_s;
-    for (int j = 0; j < kJoints; ++j) out.joints[j] = {hal::JointMode::kPosition, held_(j), 0.0};
+    for (int j = 0; j < kJoints; ++j) {
+      const double q = yielding ? held_(j) : held_(j) + pull_lead_(j);
+      out.joints[j] = {hal::JointMode::kPosition, q, 0.0};
+    }
   }
 
   const PartnerDriverConfig& config() const { return config_; }
@@ -147,13 +167,37 @@ class PartnerDriver {
     }
   }
 
+  // pull_lead_ = J^T f / kp over both hands, f = (-force_N, 0, 0) in the axes of the partner's
+  // left sole (its base turned so that the sole is level and faces +x), the pose measured.
+  void pull_lead(const hal::AgentSensors<kJoints>& partner, double force_N) {
+    typename Model::Configuration q;
+    for (int j = 0; j < kJoints; ++j) q.joint_positions_rad(j) = partner.joints[j].position_rad;
+    Model::forward_kinematics(q, data_);
+    q.base_rotation =
+        data_.frame_rotation[static_cast<int>(Model::FrameId::l_sole)].transpose().eval();
+    Model::forward_kinematics(q, data_);
+    Model::frame_jacobians(data_);
+    pull_lead_.setZero();
+    using FR = typename Model::FrameId;
+    for (FR hand : {FR::l_hand_contact, FR::r_hand_contact}) {
+      const auto& J = data_.frame_jacobian[static_cast<int>(hand)];
+      pull_lead_ -= force_N * J.row(0).template tail<kJoints>().transpose();
+    }
+    for (int j = 0; j < kJoints; ++j) {
+      const double kp = yields_[j] ? config_.arm_position_kp_Nm_rad : config_.position_kp_Nm_rad;
+      const bool leg = j >= static_cast<int>(Model::Joint::l_hip_pitch);
+      pull_lead_(j) = kp > 0.0 && !leg ? pull_lead_(j) / kp : 0.0;
+    }
+  }
+
   static constexpr double kLimitMargin_rad = 0.05;
   PartnerDriverConfig config_;
   firmware::MinJerk<kJoints> reference_;
   Vector held_ = Vector::Zero();        // the references sent last (rad)
   std::array<bool, kJoints> yields_{};  // the arm joints
   double last_time_s_ = 0.0;
-  Vector lead_ = Vector::Zero();  // rad, added to the measured joints while yielding
+  Vector lead_ = Vector::Zero();       // rad, added to the measured joints while yielding
+  Vector pull_lead_ = Vector::Zero();  // rad, added to the pull's references while pulling
   typename Model::Data data_{};
 };
 

@@ -6,9 +6,11 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "pact/hal/command_frame.hpp"
 #include "pact/hal/sensor_frame.hpp"
@@ -31,6 +33,26 @@ struct ContactSummary {
   double chair_force_magnitude_N = 0.0;
   double max_slip_m_s = 0.0;        // fastest tangential velocity of a body at a ground contact
   double max_chair_slip_m_s = 0.0;  // the same at a chair contact
+};
+
+// Everything in the plant that evolves, for replaying a logged run from one of its ticks into a
+// plant of the same scene with other settings (the convergence study). Contacts are made anew
+// each step from the bodies' poses, so they need no saving.
+struct PlantState {
+  std::int64_t ticks = 0;
+  // Per ODE body (the partner's, the robot's, then the bar): position, quaternion (w, x, y, z),
+  // linear and angular velocity, world axes.
+  std::vector<std::array<double, 13>> bodies;
+  std::vector<double> board_torque_Nm;  // each board's lagged torque, the partner's first
+};
+
+// Where the plant's wall time goes, summed since construction.
+struct PlantCost {
+  double collide_s = 0.0;  // contact generation
+  double solve_s = 0.0;    // dWorldStep or dWorldQuickStep
+  long steps = 0;          // physics steps (substeps)
+  long contact_points = 0;
+  long constraint_rows = 0;  // hinges 5, welds 6, contact points 3 (one normal, two friction)
 };
 
 class Plant {
@@ -59,6 +81,12 @@ class Plant {
   ContactSummary contacts(Agent a) const noexcept;
   // Motor torque each board applied in the last step, N m.
   double applied_torque_Nm(Agent a, int joint) const noexcept;
+  // The velocity of the agent's base body (at its CoM) and its angular velocity, world axes.
+  Eigen::Matrix<double, 6, 1> base_velocity(Agent a) const noexcept;
+  PlantCost cost() const noexcept;
+  // Host-side (allocates): for the convergence study's replays, not for a control loop.
+  PlantState save_state() const;
+  void restore_state(const PlantState& state);
   // Makes one board stop answering (its samples invalid, flagged lost): for fault tests.
   void silence_joint(Agent a, int joint, bool silent) noexcept;
 

@@ -1,0 +1,58 @@
+// The controller on the converged bench (the defaults: sim::PlantConfig{}, a partner that
+// pulls with a force, the firmware's force filter): what the partner does to the robot seated,
+// and the state machine's transitions on it. The stand-up itself does not hold there yet
+// (docs/simulation.md, "The controller on the converged bench").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sit_to_stand_run.hpp"
+
+namespace {
+
+using pact::demo::RunOptions;
+using pact::demo::RunSummary;
+using pact::partner::PartnerMode;
+
+RunOptions converged_run(PartnerMode partner, double duration_s) {
+  RunOptions o;
+  o.experiment.partner = partner;
+  o.duration_s = duration_s;
+  return o;
+}
+
+// State 1 ends on the partner's pull, the state machine reading its 50 ms force average: before
+// state 2 the hands' mean pull is over the threshold, not a noisy sample of a weak one.
+TEST(ConvergedBench, StateOneEndsOnThePartnersPullNotOnSensorNoise) {
+  const RunSummary r = pact::demo::run_sit_to_stand(converged_run(PartnerMode::kHelping, 4.0));
+  ASSERT_GE(r.states.size(), 2u);
+  EXPECT_EQ(r.states[1].state, 2);
+  EXPECT_GT(r.states[1].time_s, 3.0);
+  EXPECT_GT(r.force_filter_time_constant_s, 0.0) << "the firmware's filter, not single samples";
+  for (int h = 0; h < 2; ++h) {
+    EXPECT_GT(r.pull_before_lean_N[h], r.hand_pull_threshold_N) << "hand " << h;
+  }
+  // The pull is there for the last half second of state 1, not only at its end.
+  double min_pull_N = 1e9;
+  for (const auto& t : r.records) {
+    if (t.time_s < r.states[1].time_s - 0.5 || t.time_s >= r.states[1].time_s) continue;
+    min_pull_N = std::min({min_pull_N, t.hand_force_x_N[0], t.hand_force_x_N[1]});
+  }
+  EXPECT_GT(min_pull_N, 0.5 * r.hand_pull_threshold_N);
+}
+
+// A partner that holds the bar still, or pushes, never starts the move, and the robot stays
+// seated and balanced: no transition on sensor noise.
+TEST(ConvergedBench, APassiveOrOpposingPartnerLeavesTheRobotSeatedAndBalanced) {
+  for (PartnerMode p : {PartnerMode::kPassive, PartnerMode::kOpposing}) {
+    const RunSummary r = pact::demo::run_sit_to_stand(converged_run(p, 5.0));
+    ASSERT_EQ(r.states.size(), 1u) << pact::partner::to_string(p);
+    EXPECT_EQ(r.faults, 0u) << pact::partner::to_string(p);
+    ASSERT_FALSE(r.records.empty());
+    EXPECT_GT(r.records.back().chair_force_N, 100.0) << pact::partner::to_string(p);
+    EXPECT_LT(r.max_base_tilt_rad, 15.0 * M_PI / 180.0) << pact::partner::to_string(p);
+  }
+}
+
+}  // namespace

@@ -450,6 +450,30 @@ Eigen::Matrix<double, 6, 1> Plant::base_velocity(Agent a) const noexcept {
   v << vec(dBodyGetLinearVel(b)), vec(dBodyGetAngularVel(b));
   return v;
 }
+Eigen::Matrix<double, 6, 1> Plant::centroidal_momentum(Agent a) const noexcept {
+  const AgentSim& s = impl_->agents[static_cast<int>(a)];
+  const Eigen::Vector3d c = center_of_mass_m(a);
+  Eigen::Vector3d l = Eigen::Vector3d::Zero(), k = Eigen::Vector3d::Zero();
+  for (dBodyID b : s.bodies) {
+    dMass m;
+    dBodyGetMass(b, &m);
+    Eigen::Matrix3d I;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) I(i, j) = m.I[4 * i + j];
+    }
+    const Eigen::Matrix3d R = detail::rotation_of(b);
+    const Eigen::Vector3d v = vec(dBodyGetLinearVel(b));
+    l += m.mass * v;
+    k += R * I * R.transpose() * vec(dBodyGetAngularVel(b)) +
+         (vec(dBodyGetPosition(b)) - c).cross(m.mass * v);
+  }
+  Eigen::Matrix<double, 6, 1> h;
+  h << l, k;
+  return h;
+}
+hal::WrenchSample Plant::wrench_now(Agent a, int site) const noexcept {
+  return impl_->agents[static_cast<int>(a)].samples_now.wrenches[site];
+}
 PlantCost Plant::cost() const noexcept {
   return impl_->cost;
 }

@@ -197,6 +197,32 @@ int run_demo(const RunOptions& given, const std::string& out_dir) {
   return 0;  // the run completed and its files are written, whatever the robot did
 }
 
+int run_validation(const RunOptions& given, const std::string& out_dir) {
+  RunOptions o = given;
+  ModelCheck check;
+  o.model_check = &check;
+  o.keep_records = false;
+  o.progress = false;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  const RunSummary r = run_sit_to_stand(o);
+  std::printf("the coupled model against the plant: %s controller, %s partner, plant: %s\n",
+              to_string(o.experiment.mode), partner::to_string(o.experiment.partner),
+              describe_plant(o.experiment.plant).c_str());
+  std::printf("states reached:");
+  for (const StateEntry& e : r.states) std::printf("  %d at %.3f s", e.state, e.time_s);
+  if (r.first_fault_s >= 0.0) std::printf("  (safe state from %.3f s)", r.first_fault_s);
+  std::printf("\n\n");
+  print_model_check(model_check_table(check));
+  const std::string csv = out_dir + "/model_check.csv";
+  if (!write_model_check_csv(check, csv)) {
+    std::fprintf(stderr, "pact demo: cannot write %s\n", csv.c_str());
+    return 1;
+  }
+  std::printf("per tick: %s\n", csv.c_str());
+  return 0;
+}
+
 int run_comparison(const RunOptions& base) {
   using firmware::ControlMode;
   using partner::PartnerMode;

@@ -20,6 +20,8 @@ const char* threshold_basis(double force_filter_time_constant_s, char (&buf)[32]
 void print_summary(const RunOptions& o, const RunSummary& run, const std::string& out_dir);
 int run_demo(const RunOptions& o, const std::string& out_dir);
 int run_comparison(const RunOptions& base);
+// One run with the model check: its table, and DIR/model_check.csv.
+int run_validation(const RunOptions& o, const std::string& out_dir);
 // The helping, partner-aware run over the model's mass errors, sensor noise and the plant's
 // solver accuracy, with and without the standing tasks: one line per case.
 int run_robustness(const RunOptions& base);

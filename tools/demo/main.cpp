@@ -46,6 +46,8 @@ void print_help() {
       "Tables instead of one run:\n"
       "  --compare                 the three controller modes against each partner\n"
       "  --robustness              the helping run over mass errors and sensor noise\n"
+      "  --validate                the coupled model's predictions against the plant, per "
+      "state (also DIR/model_check.csv)\n"
       "  --plant-study             the plant's convergence study: this run's commands replayed "
       "into plants of other settings\n"
       "  -h, --help                this text\n",
@@ -80,7 +82,7 @@ bool to_long(const char* v, long lo, long hi, long& out) {
 int main(int argc, char** argv) {
   pact::demo::RunOptions o;
   std::string out = "demo-output";
-  bool compare = false, robustness = false, study = false;
+  bool compare = false, robustness = false, study = false, validate = false;
   // The bench's options apply on top of --plant's preset, wherever --plant stands.
   PlantConfig& plant = o.experiment.plant;
   bool unconverged = false;
@@ -183,6 +185,8 @@ int main(int argc, char** argv) {
       robustness = true;
     } else if (a == "--plant-study") {
       study = true;
+    } else if (a == "--validate") {
+      validate = true;
     } else {
       return fail("unknown option '" + a + "'");
     }
@@ -203,8 +207,9 @@ int main(int argc, char** argv) {
   if (set.damping) plant.contact.damping_N_s_m = given.contact.damping_N_s_m;
   if (set.delay) plant.one_tick_delay = given.one_tick_delay;
   plant.noise.enabled = set.noise;
-  if (compare + robustness + study > 1)
-    return fail("--compare, --robustness and --plant-study are different tables");
+  if (compare + robustness + study + validate > 1)
+    return fail("--compare, --robustness, --plant-study and --validate are different tables");
+  if (validate) return pact::demo::run_validation(o, out);
   if (study) return pact::demo::run_plant_study(o);
   if (compare) return pact::demo::run_comparison(o);
   if (robustness) return pact::demo::run_robustness(o);

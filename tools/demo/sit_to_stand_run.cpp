@@ -231,6 +231,27 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - tick_start)
             .count();
     backend.write_robot(robot_cmd);
+    ModelCheckTick check{};
+    Eigen::Matrix<double, 6, 1> momentum_before = Eigen::Matrix<double, 6, 1>::Zero();
+    if (o.model_check != nullptr) {
+      check.time_s = sensors->time_s;
+      check.state = status.faults == 0 ? static_cast<int>(status.state) : 0;  // 0: safe state
+      const firmware::ContactSet& cs = controller->contacts();
+      const auto& sites = scene.robot.sites.wrench_frame;
+      for (int i = 0; i < cs.count() && i < status.contact_count; ++i) {
+        if (cs[i].kind == firmware::ContactKind::kPartnerEnvironment) continue;
+        // The model's mutual wrench is the one R applies on H: on R's hand it is minus.
+        const double sign = cs[i].kind == firmware::ContactKind::kMutual ? -1.0 : 1.0;
+        for (int site = 0; site < hal::kNumWrenchSites; ++site) {
+          if (sites[site] != cs[i].robot_frame) continue;
+          for (int k = 0; k < 3; ++k)
+            check.force_model_N[site](k) += sign * status.contact_wrenches[6 * i + k];
+          check.in_model[site] = true;
+        }
+      }
+      for (int k = 0; k < 6; ++k) check.momentum_rate_model(k) = status.chi_rate_model[k];
+      momentum_before = plant.centroidal_momentum(sim::Agent::kRobot);
+    }
     if (ReplayLog* log = o.replay_log) {
       log->joints = kN;
       if (k % log->snapshot_every_ticks == 0) log->snapshots.push_back(plant.save_state());
@@ -315,6 +336,17 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
                    t.time_s, t.state, t.com_m[2], t.com_desired_m[2], t.alpha);
     }
     backend.clock().sleep_until_ns((k + 1) * period_ns);
+    if (o.model_check != nullptr) {  // what the step did
+      const auto& sites = scene.robot.sites.wrench_frame;
+      for (int site = 0; site < hal::kNumWrenchSites; ++site) {
+        const hal::WrenchSample w = plant.wrench_now(sim::Agent::kRobot, site);
+        check.force_plant_N[site] = plant.frame_pose(sim::Agent::kRobot, sites[site]).linear() *
+                                    Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
+      }
+      check.momentum_rate_plant =
+          (plant.centroidal_momentum(sim::Agent::kRobot) - momentum_before) / pc.period_s;
+      o.model_check->ticks.push_back(check);
+    }
   }
   if (o.progress) std::fprintf(stderr, "\n");
   for (int st = 0; st < 4; ++st) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "control/partner_aware_law.hpp"
+#include "model_check.hpp"
 #include "pact/sim/plant.hpp"
 #include "partner/partner_driver.hpp"
 #include "sim_experiment.hpp"
@@ -29,8 +30,9 @@ struct RunOptions {
   ExperimentOptions experiment;  // modes, model error, the bench, bar
   double duration_s = 20.0;
   bool keep_records = true;
-  bool progress = false;            // a progress line on stderr
-  ReplayLog* replay_log = nullptr;  // if given, filled for replays
+  bool progress = false;              // a progress line on stderr
+  ReplayLog* replay_log = nullptr;    // if given, filled for replays
+  ModelCheck* model_check = nullptr;  // if given, the coupled model against the plant per tick
 };
 
 // One tick, as logged and plotted.

@@ -81,6 +81,11 @@ class Plant {
   ContactSummary contacts(Agent a) const noexcept;
   // Motor torque each board applied in the last step, N m.
   double applied_torque_Nm(Agent a, int joint) const noexcept;
+  // The agent's centroidal momentum, [linear; angular about its CoM], world axes (kg m/s, kg
+  // m^2/s), and the wrench sensor's last sample before any delay (sensor frame), for checking
+  // a model against the plant.
+  Eigen::Matrix<double, 6, 1> centroidal_momentum(Agent a) const noexcept;
+  hal::WrenchSample wrench_now(Agent a, int site) const noexcept;
   // The velocity of the agent's base body (at its CoM) and its angular velocity, world axes.
   Eigen::Matrix<double, 6, 1> base_velocity(Agent a) const noexcept;
   PlantCost cost() const noexcept;

@@ -1,0 +1,58 @@
+// The model check's two sides each obey Newton: the plant's momentum rate is its contact forces
+// plus gravity (so the check's truth is read right), and so is the model's (so f* and the rate
+// are read with one sign convention). Then their difference is the model's error alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pact_icub_model.hpp"
+#include "sit_to_stand_run.hpp"
+
+namespace {
+
+TEST(ModelCheck, BothSidesOfTheCheckObeyNewtonSeated) {
+  pact::demo::RunOptions o;
+  o.duration_s = 1.0;
+  o.keep_records = false;
+  pact::demo::ModelCheck check;
+  o.model_check = &check;
+  pact::demo::run_sit_to_stand(o);
+  ASSERT_EQ(check.ticks.size(), 1000u);
+  const double weight_N = pact::model::pact_icub::kTotalMass_kg * 9.81;
+  double plant_e2 = 0.0, model_e2 = 0.0;
+  int n = 0;
+  for (const pact::demo::ModelCheckTick& t : check.ticks) {
+    if (t.time_s < 0.3) continue;  // settling onto the seat
+    ASSERT_EQ(t.state, 1);
+    Eigen::Vector3d plant = Eigen::Vector3d(0.0, 0.0, -weight_N);
+    Eigen::Vector3d model = plant;
+    for (int s = 0; s < pact::hal::kNumWrenchSites; ++s) {
+      plant += t.force_plant_N[s];
+      model += t.force_model_N[s];
+    }
+    plant_e2 += (plant - t.momentum_rate_plant.head<3>()).squaredNorm();
+    model_e2 += (model - t.momentum_rate_model.head<3>()).squaredNorm();
+    ++n;
+  }
+  // The plant: its sensors sample the step's last forces, and a heel touches the chair's front
+  // on a foot without a sensor site's share of it: a newton or two.
+  EXPECT_LT(std::sqrt(plant_e2 / n), 0.01 * weight_N);
+  EXPECT_LT(std::sqrt(model_e2 / n), 1e-6 * weight_N);
+}
+
+TEST(ModelCheck, TheTableGivesEachStateReached) {
+  pact::demo::ModelCheck check;
+  pact::demo::ModelCheckTick a, b;
+  a.state = 1;
+  a.force_plant_N[0] = {3.0, 0.0, 4.0};  // error 5 N, plant 5 N
+  b.state = 1;                           // error 0
+  check.ticks = {a, b};
+  const pact::demo::ModelCheckTable t = pact::demo::model_check_table(check);
+  EXPECT_EQ(t[0][0].ticks, 2);
+  EXPECT_NEAR(t[0][0].rms, std::sqrt(25.0 / 2.0), 1e-12);
+  EXPECT_NEAR(t[0][0].p99, 5.0, 1e-12);
+  EXPECT_NEAR(t[0][0].plant_rms, std::sqrt(25.0 / 2.0), 1e-12);
+  EXPECT_EQ(t[1][0].ticks, 0) << "state 2 not reached";
+}
+
+}  // namespace

@@ -1,0 +1,107 @@
+#include "model_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace pact::demo {
+
+namespace {
+
+double p99(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const std::size_t k =
+      static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(v.size()))) - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+ModelCheckTable model_check_table(const ModelCheck& check) {
+  ModelCheckTable table{};
+  for (int st = 1; st <= 4; ++st) {
+    for (int q = 0; q < kModelCheckQuantities; ++q) {
+      std::vector<double> err;
+      double e2 = 0.0, p2 = 0.0;
+      for (const ModelCheckTick& t : check.ticks) {
+        if (t.state != st) continue;
+        Eigen::VectorXd model, plant;
+        if (q < hal::kNumWrenchSites) {
+          model = t.force_model_N[q];
+          plant = t.force_plant_N[q];
+        } else {
+          const int o = q == hal::kNumWrenchSites ? 0 : 3;
+          model = t.momentum_rate_model.segment<3>(o);
+          plant = t.momentum_rate_plant.segment<3>(o);
+        }
+        const double e = (model - plant).norm();
+        err.push_back(e);
+        e2 += e * e;
+        p2 += plant.squaredNorm();
+      }
+      ErrorStats& s = table[st - 1][q];
+      s.ticks = static_cast<int>(err.size());
+      if (s.ticks == 0) continue;
+      s.rms = std::sqrt(e2 / s.ticks);
+      s.plant_rms = std::sqrt(p2 / s.ticks);
+      s.p99 = p99(err);
+    }
+  }
+  return table;
+}
+
+void print_model_check(const ModelCheckTable& table) {
+  std::printf("%-6s", "state");
+  for (const char* n : kModelCheckNames) std::printf(" %20s", n);
+  std::printf("\n%-6s", "");
+  for (int q = 0; q < kModelCheckQuantities; ++q) std::printf(" %20s", "rms / p99 (plant)");
+  std::printf("\n");
+  for (int st = 0; st < 4; ++st) {
+    if (table[st][0].ticks == 0) continue;
+    std::printf("%-6d", st + 1);
+    for (const ErrorStats& s : table[st]) {
+      char cell[40];
+      std::snprintf(cell, sizeof cell, "%.1f / %.1f (%.1f)", s.rms, s.p99, s.plant_rms);
+      std::printf(" %20s", cell);
+    }
+    std::printf("\n");
+  }
+  std::printf(
+      "Each cell: the error's RMS and 99th percentile over the state's ticks, and the plant's RMS "
+      "in brackets. Forces on the robot at each wrench site, world axes (the model's f* for the "
+      "torque sent; a site that is none of its contacts counts as zero); dl and dk: the robot's "
+      "momentum rate, linear and angular about its CoM (the model's A tau + b_H + c).\n");
+}
+
+bool write_model_check_csv(const ModelCheck& check, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return false;
+  std::fprintf(f, "time_s,state");
+  const char* sites[] = {"l_hand", "r_hand", "l_sole", "r_sole", "l_thigh", "r_thigh"};
+  for (const char* s : sites) {
+    for (const char* w : {"model", "plant"}) {
+      for (const char* ax : {"x", "y", "z"}) std::fprintf(f, ",%s_f%s_%s_N", s, ax, w);
+    }
+  }
+  for (const char* w : {"model", "plant"}) {
+    for (const char* c : {"dl_x_N", "dl_y_N", "dl_z_N", "dk_x_Nm", "dk_y_Nm", "dk_z_Nm"})
+      std::fprintf(f, ",%s_%s", c, w);
+  }
+  std::fprintf(f, "\n");
+  for (const ModelCheckTick& t : check.ticks) {
+    std::fprintf(f, "%.3f,%d", t.time_s, t.state);
+    for (int s = 0; s < hal::kNumWrenchSites; ++s) {
+      for (const auto* v : {&t.force_model_N[s], &t.force_plant_N[s]}) {
+        for (int k = 0; k < 3; ++k) std::fprintf(f, ",%.4f", (*v)(k));
+      }
+    }
+    for (const auto* v : {&t.momentum_rate_model, &t.momentum_rate_plant}) {
+      for (int k = 0; k < 6; ++k) std::fprintf(f, ",%.4f", (*v)(k));
+    }
+    std::fprintf(f, "\n");
+  }
+  return std::fclose(f) == 0;
+}
+
+}  // namespace pact::demo

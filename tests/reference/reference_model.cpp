@@ -293,15 +293,8 @@ ReferenceModel::ReferenceModel(const std::string& urdf_path, const std::string& 
   const std::string where = "ReferenceModel(" + urdf_path + "): ";
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_path);
   if (!model) throw std::runtime_error(where + "failed to parse URDF file");
-  const urdf::LinkConstSharedPtr root = model->getRoot();
-  if (!root) throw std::runtime_error(where + "URDF has no root link");
-  if (root->name != base_link) {
-    if (!model->getLink(base_link)) {
-      throw std::runtime_error(where + "base link '" + base_link + "' not found");
-    }
-    throw std::runtime_error(where + "base link '" + base_link +
-                             "' is not the URDF root (root is '" + root->name + "')");
-  }
+  const urdf::LinkConstSharedPtr base = model->getLink(base_link);
+  if (!base) throw std::runtime_error(where + "base link '" + base_link + "' not found");
 
   // Validate joint names.
   std::map<std::string, int> actuated_index;
@@ -334,16 +327,54 @@ ReferenceModel::ReferenceModel(const std::string& urdf_path, const std::string& 
   }
   m.n = static_cast<int>(actuated_joints.size());
 
-  // Depth-first walk of the full tree; parents always precede children.
-  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack{{root, -1}};
+  // Motion of a joint held at a locked position (rad or m): parent_T_child = origin * motion.
+  auto locked_motion = [&](const urdf::Joint& joint) {
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    if (joint.type == urdf::Joint::FIXED) return motion;
+    const Eigen::Vector3d axis = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!(axis.norm() > 1e-12)) {
+      throw std::runtime_error(where + "joint '" + joint.name + "' has a zero axis");
+    }
+    const auto lock = locked_positions.find(joint.name);
+    const double value = lock == locked_positions.end() ? 0.0 : lock->second;
+    if (joint.type == urdf::Joint::PRISMATIC) {
+      motion.translation() = axis.normalized() * value;
+    } else if (joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS) {
+      motion.linear() = Eigen::AngleAxisd(value, axis.normalized()).matrix();
+    } else {
+      throw std::runtime_error(where + "joint '" + joint.name +
+                               "' has an unsupported type (floating/planar/unknown)");
+    }
+    return motion;
+  };
+
+  // Depth-first walk of the whole tree from the base, which need not be the URDF's root;
+  // parents always precede children. A link reached from its URDF child (up towards the root)
+  // hangs off that child through the inverse of the joint's transform; only joints that do not
+  // move (fixed or locked) may be crossed that way.
+  struct Pending {
+    urdf::LinkConstSharedPtr link;
+    int parent;
+    urdf::JointConstSharedPtr upward;  // the joint crossed towards the root, or null
+  };
+  std::vector<Pending> stack{{base, -1, nullptr}};
   std::set<std::string> seen_actuated;
   while (!stack.empty()) {
-    const auto [link, parent] = stack.back();
+    const auto [link, parent, upward] = stack.back();
     stack.pop_back();
     Impl::Body b;
     b.name = link->name;
     b.parent = parent;
-    if (parent >= 0) {
+    if (upward) {
+      if (actuated_index.count(upward->name)) {
+        throw std::runtime_error(where + "actuated joint '" + upward->name +
+                                 "' lies between the base and the URDF root");
+      }
+      b.joint_name = upward->name;
+      b.kind = Impl::Kind::kFixed;
+      b.origin =
+          (ToIsometry(upward->parent_to_joint_origin_transform) * locked_motion(*upward)).inverse();
+    } else if (parent >= 0) {
       const urdf::JointConstSharedPtr joint = link->parent_joint;
       if (!joint) throw std::runtime_error(where + "link '" + link->name + "' has no parent joint");
       b.joint_name = joint->name;
@@ -411,8 +442,16 @@ ReferenceModel::ReferenceModel(const std::string& urdf_path, const std::string& 
       throw std::runtime_error(where + "duplicate link '" + b.name + "'");
     }
     m.bodies.push_back(std::move(b));
+    // Reached downward: its parent is already walked. Reached upward (or the base): walk its
+    // parent too, and every child but the one it was reached from.
+    const bool downward = parent >= 0 && !upward;
+    if (!downward && link->parent_joint) {
+      stack.push_back(
+          {model->getLink(link->parent_joint->parent_link_name), index, link->parent_joint});
+    }
     for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) {
-      stack.emplace_back(*it, index);
+      if (upward && (*it)->parent_joint == upward) continue;
+      stack.push_back({*it, index, nullptr});
     }
   }
   for (const std::string& name : actuated_joints) {

@@ -7,7 +7,8 @@
 //  - inverse dynamics is a textbook Featherstone RNEA in body-local coordinates;
 //  - centroidal quantities are computed by their definitions (sums over links).
 //
-// Conventions: floating base `base_link` (must be the URDF root). Generalized velocity in the
+// Conventions: floating base `base_link`, any link; links above it (towards the URDF root) must
+// hang on fixed or locked joints. Generalized velocity in the
 // mixed representation nu = [dp_B (world); omega_B (world); ds]. Generalized forces dual to nu:
 // [force on base (world); torque about base origin (world); joint torques]. Gravity (0,0,-9.81).
 #pragma once

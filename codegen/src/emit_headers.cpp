@@ -96,15 +96,16 @@ std::string emit_model_header(const EmitContext& c) {
   for (const auto& f : frames) w.line("    \"", f, "\",");
   w.line("};");
   w.blank();
-  w.line("// Movable URDF joints that the description locked, and where (rad or m).");
+  w.line("// Every movable URDF joint that is not actuated, and where it is held (rad or m): at");
+  w.line("// its 'lock' value from the description, or at 0.");
   w.open("struct LockedJoint");
   w.line("const char* name;");
   w.line("double position;");
   w.close("};");
-  w.line("inline constexpr std::array<LockedJoint, ", c.description.locked_position.size(),
-         "> kLockedJoints = {{");
-  for (const auto& [name, value] : c.description.locked_position) {
-    w.line("    {\"", name, "\", ", literal(value), "},");
+  w.line("inline constexpr std::array<LockedJoint, ", t.locked.size(), "> kLockedJoints = {{");
+  for (const LockedJoint& l : t.locked) {
+    w.line("    {\"", l.name, "\", ", literal(l.position), "},",
+           l.explicit_lock ? "" : "  // not in the description");
   }
   w.line("}};");
   w.blank();

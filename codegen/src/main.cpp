@@ -84,6 +84,8 @@ int main(int argc, char** argv) {
           (urdf_override.empty() ? " (named by " + description_path + ")" : std::string()));
     }
     const pact::codegen::ReducedTree tree = pact::codegen::reduce(d);
+    for (const auto& warning : tree.warnings)
+      std::cerr << "pact_codegen: warning: " << warning << "\n";
     const pact::codegen::EmitContext context{
         tree, d, std::filesystem::path(d.urdf_path).filename().string(),
         std::filesystem::path(description_path).filename().string(),

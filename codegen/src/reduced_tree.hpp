@@ -49,16 +49,26 @@ struct Collision {
   RigidTransform body_X_shape;
 };
 
+// A movable URDF joint that is not actuated: held at the description's 'lock' value, or at 0.
+struct LockedJoint {
+  std::string name;
+  double position = 0;  // rad or m
+  bool explicit_lock = false;
+};
+
 struct ReducedTree {
   std::string urdf_name;         // the <robot name=...>
   std::vector<Body> bodies;      // body 0 = base, body j + 1 = actuated joint j
   std::vector<int> topological;  // body indices, parents before children
   std::vector<Frame> frames;     // in the description's order
   std::vector<Collision> collisions;
+  std::vector<LockedJoint> locked;  // every locked joint of the model, by name
   double total_mass_kg = 0;
+  std::vector<std::string> warnings;  // "<file>:<line>: <problem>", for stderr
 };
 
-// Throws std::runtime_error naming the URDF or description file and the element at fault.
+// Throws std::runtime_error("<file>[:<line>]: <problem naming the element>") on the first
+// problem in the URDF or the description.
 ReducedTree reduce(const Description& description);
 
 }  // namespace pact::codegen

@@ -93,7 +93,8 @@ inline constexpr std::array<const char*, kNumFrames> kFrameNames = {
     "r_hand_contact",
 };
 
-// Movable URDF joints that the description locked, and where (rad or m).
+// Every movable URDF joint that is not actuated, and where it is held (rad or m): at
+// its 'lock' value from the description, or at 0.
 struct LockedJoint {
   const char* name;
   double position;

@@ -20,6 +20,34 @@ endfunction()
 pact_model_test(test_model_pact_icub pact_model_pact_icub pact::model::pact_icub
   pact_icub_algorithms.hpp ${PROJECT_SOURCE_DIR}/codegen/robots/pact_icub/pact_icub.urdf)
 
+# pact_generated_model(<name> <description> <urdf>): runs pact_codegen at build time into
+# <build>/tests/codegen/<name>/ and makes the library pact_model_<name> of its output. Test
+# robots are generated, not committed: only the firmware's models live under firmware/model/.
+function(pact_generated_model name description urdf)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set(names model.hpp data.hpp algorithms.hpp kinematics.cpp dynamics.cpp factorization.cpp
+      centroidal.cpp)
+  list(TRANSFORM names PREPEND ${out}/${name}_ OUTPUT_VARIABLE generated)
+  add_custom_command(OUTPUT ${generated}
+    COMMAND pact_codegen --description ${description} --urdf ${urdf} --output ${out}
+    DEPENDS pact_codegen ${description} ${urdf}
+    COMMENT "Generating the ${name} model")
+  pact_add_model(pact_model_${name} ${out} ${name})
+  target_sources(pact_model_${name} PRIVATE ${generated})
+endfunction()
+
+# Test robots of pact's own making (robots/), each generated and checked like pact_icub:
+#   walker      the floating base below the URDF root, point masses on fixed links, a left
+#               hand of point masses only, locks away from 0 (revolute and prismatic),
+#               continuous joints, mesh-only links not asked to collide;
+#   humanoid32  32 actuated joints (iCub has 23 here), a world root, locks, continuous joints.
+foreach(robot walker humanoid32)
+  set(dir ${CMAKE_CURRENT_SOURCE_DIR}/robots)
+  pact_generated_model(${robot} ${dir}/${robot}.model ${dir}/${robot}.urdf)
+  pact_model_test(test_model_${robot} pact_model_${robot} pact::model::${robot}
+    ${robot}_algorithms.hpp ${dir}/${robot}.urdf)
+endforeach()
+
 # The real iCub (213 links, 180 fixed joints, sensors, absent meshes), generated at build time.
 # It lives in ../shared beside the checkout; a user's clone has none, and the test then skips.
 set(PACT_ICUB_URDF "${PROJECT_SOURCE_DIR}/../shared/models/icub/iCubGenova04.urdf"
@@ -28,17 +56,8 @@ set(PACT_ICUB_URDF "${PROJECT_SOURCE_DIR}/../shared/models/icub/iCubGenova04.urd
 # Release build and skips it in the sanitizer build (PACT_TEST_LARGE_MODELS=OFF).
 option(PACT_TEST_LARGE_MODELS "Generate, build and test the iCubGenova04 model" ON)
 if(PACT_TEST_LARGE_MODELS AND EXISTS "${PACT_ICUB_URDF}")
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/icub_genova04)
-  set(names model.hpp data.hpp algorithms.hpp kinematics.cpp dynamics.cpp factorization.cpp
-      centroidal.cpp)
-  list(TRANSFORM names PREPEND ${out}/icub_genova04_ OUTPUT_VARIABLE generated)
-  add_custom_command(OUTPUT ${generated}
-    COMMAND pact_codegen --description ${CMAKE_CURRENT_SOURCE_DIR}/icub_genova04.model
-            --urdf ${PACT_ICUB_URDF} --output ${out}
-    DEPENDS pact_codegen ${CMAKE_CURRENT_SOURCE_DIR}/icub_genova04.model ${PACT_ICUB_URDF}
-    COMMENT "Generating the iCubGenova04 model")
-  pact_add_model(pact_model_icub_genova04 ${out} icub_genova04)
-  target_sources(pact_model_icub_genova04 PRIVATE ${generated})
+  pact_generated_model(icub_genova04 ${CMAKE_CURRENT_SOURCE_DIR}/icub_genova04.model
+    ${PACT_ICUB_URDF})
   pact_model_test(test_model_icub_genova04 pact_model_icub_genova04 pact::model::icub_genova04
     icub_genova04_algorithms.hpp ${PACT_ICUB_URDF})
 else()

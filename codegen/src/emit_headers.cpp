@@ -1,7 +1,7 @@
 // The three headers of a generated model: tables (constexpr), the Data workspace, and the
 // function declarations with a static facade for templates.
 #include <cctype>
-#include <set>
+#include <map>
 #include <stdexcept>
 
 #include "code_writer.hpp"
@@ -34,13 +34,19 @@ std::string inertia_literal(const Eigen::Matrix3d& I) {
          literal(I(1, 1)) + ", " + literal(I(1, 2)) + ", " + literal(I(2, 2)) + "}";
 }
 
-void emit_enum(CodeWriter& w, const std::string& type, const std::vector<std::string>& names) {
-  std::set<std::string> seen;
+// `entries` are the description's lines that named the enumerators, in the same order, so that
+// two names that become one identifier are blamed on the second one's line.
+void emit_enum(CodeWriter& w, const std::string& type, const std::vector<std::string>& names,
+               const Description& d, const std::vector<Named>& entries) {
+  std::map<std::string, std::string> seen;  // identifier -> the name it came from
   w.open("enum class " + type + " : int");
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string id = identifier(names[i]);
-    if (!seen.insert(id).second) {
-      throw std::runtime_error("two " + type + " names map to the C++ identifier '" + id + "'");
+    const auto [it, fresh] = seen.emplace(id, names[i]);
+    if (!fresh) {
+      throw std::runtime_error(d.where(i < entries.size() ? entries[i].line : 0) + "'" + names[i] +
+                               "' and '" + it->second + "' map to the same C++ identifier '" + id +
+                               "' of enum " + type);
     }
     w.line(id, " = ", i, ",");
   }
@@ -85,9 +91,9 @@ std::string emit_model_header(const EmitContext& c) {
   std::vector<std::string> joints, frames;
   for (std::size_t b = 1; b < t.bodies.size(); ++b) joints.push_back(t.bodies[b].joint);
   for (const auto& f : t.frames) frames.push_back(f.name);
-  emit_enum(w, "Joint", joints);
+  emit_enum(w, "Joint", joints, c.description, c.description.joints);
   w.blank();
-  emit_enum(w, "FrameId", frames);
+  emit_enum(w, "FrameId", frames, c.description, c.description.frames);
   w.blank();
   w.line("inline constexpr std::array<const char*, kNumJoints> kJointNames = {");
   for (const auto& j : joints) w.line("    \"", j, "\",");

@@ -90,8 +90,10 @@ int main(int argc, char** argv) {
         tree, d, std::filesystem::path(d.urdf_path).filename().string(),
         std::filesystem::path(description_path).filename().string(),
         fnv1a64(read_file(d.urdf_path), read_file(description_path))};
+    // Everything is emitted before the folder is touched: an error while emitting writes nothing.
+    const auto files = pact::codegen::emit_model(context);
     std::filesystem::create_directories(output);
-    for (const auto& f : pact::codegen::emit_model(context)) {
+    for (const auto& f : files) {
       write_if_changed(std::filesystem::path(output) / f.name, f.text);
     }
   } catch (const std::exception& e) {

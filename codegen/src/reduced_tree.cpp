@@ -295,6 +295,9 @@ class Reducer {
                 "joint '" + joint.name + "' is " + type_name(joint.type) +
                     ", which pact can neither actuate nor lock");
     }
+    if (vec(joint.axis).norm() < 1e-9) {
+      fail_urdf("joint", joint.name, "joint '" + joint.name + "' has a zero axis");
+    }
     const auto it = d_.locks.find(joint.name);
     const bool explicit_lock = it != d_.locks.end();
     const double value = explicit_lock ? it->second.value : 0.0;

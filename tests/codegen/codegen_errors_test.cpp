@@ -390,6 +390,23 @@ TEST_F(CodegenErrors, CollidingLinkWithOnlyAMesh) {
                "link 'arm' is asked to collide but its only collision geometry is a mesh");
 }
 
+TEST_F(CodegenErrors, JointNamesThatBecomeOneIdentifier) {
+  const std::string urdf = robot(link("base") + link("arm") + link("hand") +
+                                 joint("l-wrist", "base", "arm") + joint("l_wrist", "arm", "hand"));
+  expect_error(
+      run(urdf, "model tiny\nurdf tiny.urdf\nbase base\njoint l-wrist\njoint l_wrist\n"),
+      "tiny.model:5: ", "'l_wrist' and 'l-wrist' map to the same C++ identifier 'l_wrist'");
+}
+
+TEST_F(CodegenErrors, LockedJointWithAZeroAxis) {
+  std::string wrist = joint("wrist", "arm", "hand");
+  wrist.replace(wrist.find("0 1 0"), 5, "0 0 0");
+  const std::string urdf =
+      robot(link("base") + link("arm") + link("hand") + joint("shoulder", "base", "arm") + wrist);
+  expect_error(run(urdf, kGoodDescription), at_line("tiny.urdf", urdf, "<joint name=\"wrist\""),
+               "joint 'wrist' has a zero axis");
+}
+
 // The same link, not asked to collide, is fine: its mesh is skipped.
 TEST_F(CodegenErrors, MeshOnlyLinkNotAskedToCollideGenerates) {
   const std::string mesh = R"(

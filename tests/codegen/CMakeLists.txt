@@ -36,12 +36,23 @@ function(pact_generated_model name description urdf)
   target_sources(pact_model_${name} PRIVATE ${generated})
 endfunction()
 
+# Generated code of large models compiles for minutes under the sanitizers (-O1 with
+# AddressSanitizer: 2.4 minutes for pact_icub's factorization alone); tools/pact test builds
+# them in the Release build and leaves them out of the sanitizer build
+# (PACT_TEST_LARGE_MODELS=OFF).
+option(PACT_TEST_LARGE_MODELS "Generate, build and test humanoid32 and iCubGenova04" ON)
+
 # Test robots of pact's own making (robots/), each generated and checked like pact_icub:
 #   walker      the floating base below the URDF root, point masses on fixed links, a left
 #               hand of point masses only, locks away from 0 (revolute and prismatic),
 #               continuous joints, mesh-only links not asked to collide;
-#   humanoid32  32 actuated joints (iCub has 23 here), a world root, locks, continuous joints.
-foreach(robot walker humanoid32)
+#   humanoid32  32 actuated joints (iCub has 23 here), a world root, locks, continuous joints;
+#               a large model.
+set(test_robots walker)
+if(PACT_TEST_LARGE_MODELS)
+  list(APPEND test_robots humanoid32)
+endif()
+foreach(robot ${test_robots})
   set(dir ${CMAKE_CURRENT_SOURCE_DIR}/robots)
   pact_generated_model(${robot} ${dir}/${robot}.model ${dir}/${robot}.urdf)
   pact_model_test(test_model_${robot} pact_model_${robot} pact::model::${robot}
@@ -52,9 +63,6 @@ endforeach()
 # It lives in ../shared beside the checkout; a user's clone has none, and the test then skips.
 set(PACT_ICUB_URDF "${PROJECT_SOURCE_DIR}/../shared/models/icub/iCubGenova04.urdf"
     CACHE FILEPATH "The iCubGenova04 URDF the generator is tested on")
-# Its generated code compiles for minutes under the sanitizers; tools/pact test runs it in the
-# Release build and skips it in the sanitizer build (PACT_TEST_LARGE_MODELS=OFF).
-option(PACT_TEST_LARGE_MODELS "Generate, build and test the iCubGenova04 model" ON)
 if(PACT_TEST_LARGE_MODELS AND EXISTS "${PACT_ICUB_URDF}")
   pact_generated_model(icub_genova04 ${CMAKE_CURRENT_SOURCE_DIR}/icub_genova04.model
     ${PACT_ICUB_URDF})

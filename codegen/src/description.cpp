@@ -60,6 +60,7 @@ Description read_description(const std::string& path) {
     } else if (key == "urdf") {
       want(1);
       d.urdf_path = (args[0].front() == '/') ? args[0] : folder_of(path) + args[0];
+      d.urdf_line = number;
     } else if (key == "base") {
       want(1);
       if (d.base.line > 0)

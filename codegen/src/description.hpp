@@ -25,6 +25,7 @@ struct Description {
   std::string path;                   // the description file itself, for messages
   std::string name;                   // C++ identifier of the model (namespace pact::model::<name>)
   std::string urdf_path;              // resolved against the description's folder
+  int urdf_line = 0;                  // of the 'urdf' line, 0 without one
   Named base;                         // the floating base link
   std::vector<Named> joints;          // actuated, in the generated order
   std::map<std::string, Lock> locks;  // explicitly locked movable joints

@@ -79,9 +79,10 @@ int main(int argc, char** argv) {
     if (!urdf_override.empty()) d.urdf_path = urdf_override;
     if (d.urdf_path.empty()) throw std::runtime_error(description_path + ": no 'urdf FILE' line");
     if (!std::filesystem::is_regular_file(d.urdf_path)) {
+      // Blamed on the description's 'urdf' line when that named it, on the file given otherwise.
       throw std::runtime_error(
-          d.urdf_path + ": no such URDF file" +
-          (urdf_override.empty() ? " (named by " + description_path + ")" : std::string()));
+          urdf_override.empty() ? d.where(d.urdf_line) + "no such URDF file '" + d.urdf_path + "'"
+                                : d.urdf_path + ": no such URDF file (given by --urdf)");
     }
     const pact::codegen::ReducedTree tree = pact::codegen::reduce(d);
     for (const auto& warning : tree.warnings)

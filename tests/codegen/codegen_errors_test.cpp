@@ -130,7 +130,8 @@ TEST_F(CodegenErrors, MissingUrdf) {
   std::array<char, 256> buf{};
   while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
   const int status = pclose(pipe);
-  expect_error({status, out}, "absent.urdf", "no such URDF");
+  expect_error({status, out}, "tiny.model:2: ", "no such URDF file '");
+  EXPECT_NE(out.find("absent.urdf'"), std::string::npos) << out;
 }
 
 TEST_F(CodegenErrors, UnparsableUrdf) {

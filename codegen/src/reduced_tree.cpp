@@ -517,6 +517,18 @@ ReducedTree reduce(const Description& d) {
     throw std::runtime_error(d.urdf_path + ": cannot parse the URDF" +
                              (log.last_error.empty() ? "" : ": " + log.last_error));
   }
+  // urdfdom links hold their children by shared_ptr, so a URDF with a kinematic loop becomes a
+  // cycle that is never freed; cut the links' pointers once the tree is reduced or refused.
+  struct CutCycles {
+    urdf::ModelInterface& model;
+    ~CutCycles() {
+      for (auto& [name, link] : model.links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+        link->parent_joint.reset();
+      }
+    }
+  } cut{*model};
   const std::string urdf_text = text.str();
   return Reducer(d, *model, urdf_text).run();
 }

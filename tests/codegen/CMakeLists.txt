@@ -43,9 +43,10 @@ endfunction()
 option(PACT_TEST_LARGE_MODELS "Generate, build and test humanoid32 and iCubGenova04" ON)
 
 # Test robots of pact's own making (robots/), each generated and checked like pact_icub:
-#   walker      the floating base below the URDF root, point masses on fixed links, a left
-#               hand of point masses only, locks away from 0 (revolute and prismatic),
-#               continuous joints, mesh-only links not asked to collide;
+#   walker      the floating base below the URDF root and the torso's joint on the root,
+#               point masses on fixed links, a left hand of point masses only, locks away
+#               from 0 (revolute and prismatic), continuous joints, mesh-only links not asked
+#               to collide;
 #   humanoid32  32 actuated joints (iCub has 23 here), a world root, locks, continuous joints;
 #               a large model.
 set(test_robots walker)

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- A test robot of pact's own making (tests/codegen): the floating base (pelvis) is below the URDF root; point masses on fixed links; a locked revolute and a locked prismatic joint; continuous wrists; mesh-only links not asked to collide. -->
+<!-- A test robot of pact's own making (tests/codegen): the floating base (pelvis) is below the URDF root base_link, and the torso hangs on base_link; point masses on fixed links; a locked revolute and a locked prismatic joint; continuous wrists; mesh-only links not asked to collide. -->
 <robot name="walker">
   <!-- The URDF root. The floating base is pelvis below it, so this link merges into the base body. -->
   <link name="base_link">
@@ -45,8 +45,8 @@
     <collision><origin xyz="0 0 0.2" rpy="0 0 0"/><geometry><cylinder radius="0.12" length="0.4"/></geometry></collision>
   </link>
   <joint name="torso_pitch" type="revolute">
-    <origin xyz="0 0 0.1" rpy="0 0 0"/>
-    <parent link="pelvis"/>
+    <origin xyz="0 0 0.06" rpy="0 0 0"/>
+    <parent link="base_link"/>
     <child link="torso"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.5" upper="1.2" effort="80" velocity="8"/>

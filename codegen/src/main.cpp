@@ -79,17 +79,22 @@ int main(int argc, char** argv) {
     if (!urdf_override.empty()) d.urdf_path = urdf_override;
     if (d.urdf_path.empty()) throw std::runtime_error(description_path + ": no 'urdf FILE' line");
     if (!std::filesystem::is_regular_file(d.urdf_path)) {
+      // Blamed on the description's 'urdf' line when that named it, on the file given otherwise.
       throw std::runtime_error(
-          d.urdf_path + ": no such URDF file" +
-          (urdf_override.empty() ? " (named by " + description_path + ")" : std::string()));
+          urdf_override.empty() ? d.where(d.urdf_line) + "no such URDF file '" + d.urdf_path + "'"
+                                : d.urdf_path + ": no such URDF file (given by --urdf)");
     }
     const pact::codegen::ReducedTree tree = pact::codegen::reduce(d);
+    for (const auto& warning : tree.warnings)
+      std::cerr << "pact_codegen: warning: " << warning << "\n";
     const pact::codegen::EmitContext context{
         tree, d, std::filesystem::path(d.urdf_path).filename().string(),
         std::filesystem::path(description_path).filename().string(),
         fnv1a64(read_file(d.urdf_path), read_file(description_path))};
+    // Everything is emitted before the folder is touched: an error while emitting writes nothing.
+    const auto files = pact::codegen::emit_model(context);
     std::filesystem::create_directories(output);
-    for (const auto& f : pact::codegen::emit_model(context)) {
+    for (const auto& f : files) {
       write_if_changed(std::filesystem::path(output) / f.name, f.text);
     }
   } catch (const std::exception& e) {

@@ -32,6 +32,10 @@ def main(csv_path, out_dir):
     for ax, (name, unit, label) in zip(axes, PANELS):
         model = np.array([float(r[name + "_model" + unit]) for r in rows])
         plant = np.array([float(r[name + "_plant" + unit]) for r in rows])
+        # In the safe state the model predicts nothing the controller uses: not drawn, so that
+        # a fall's impacts do not set the scale.
+        model[state == 0] = np.nan
+        plant[state == 0] = np.nan
         ax.plot(t, plant, color="black", lw=0.8, label="plant")
         ax.plot(t, model, color="tab:red", lw=0.8, label="coupled model")
         ax.axhline(0.0, color="grey", lw=0.5)

@@ -33,7 +33,7 @@ TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
       "sim.stepper = quick\n"
       "sim.substeps = 4\n"
       "sim.solver_iterations = 200\n"
-      "sim.lockstep = true\n";
+      "sim.lockstep = false\n";
   RuntimeConfig c;
   ConfigError e;
   ASSERT_TRUE(parse_runtime_config(text, "robot.conf", c, e)) << e.message;
@@ -61,7 +61,8 @@ TEST(RuntimeConfig, ParsesEveryKeyWithCommentsAndBlanks) {
   EXPECT_EQ(c.sim.stepper, "quick");
   EXPECT_EQ(c.sim.substeps, 4);
   EXPECT_EQ(c.sim.solver_iterations, 200);
-  EXPECT_TRUE(c.sim.lockstep);
+  EXPECT_FALSE(c.sim.lockstep);
+  EXPECT_TRUE(RuntimeConfig{}.sim.lockstep) << "the converged plant does not keep up paced";
 }
 
 TEST(RuntimeConfig, ThePlantSolverKeysAreChecked) {

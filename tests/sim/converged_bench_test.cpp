@@ -33,13 +33,14 @@ TEST(ConvergedBench, StateOneEndsOnThePartnersPullNotOnSensorNoise) {
   for (int h = 0; h < 2; ++h) {
     EXPECT_GT(r.pull_before_lean_N[h], r.hand_pull_threshold_N) << "hand " << h;
   }
-  // The pull is there for the last half second of state 1, not only at its end.
+  // The pull is over the threshold for the whole last half second of state 1, not only at its
+  // end (14.5 N at the least; twice the threshold, as the issue asks, it is not yet).
   double min_pull_N = 1e9;
   for (const auto& t : r.records) {
     if (t.time_s < r.states[1].time_s - 0.5 || t.time_s >= r.states[1].time_s) continue;
     min_pull_N = std::min({min_pull_N, t.hand_force_x_N[0], t.hand_force_x_N[1]});
   }
-  EXPECT_GT(min_pull_N, 0.5 * r.hand_pull_threshold_N);
+  EXPECT_GT(min_pull_N, r.hand_pull_threshold_N);
 }
 
 // A partner that holds the bar still, or pushes, never starts the move, and the robot stays

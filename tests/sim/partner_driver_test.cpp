@@ -102,4 +102,42 @@ TEST(PartnerDriver, APassivePartnerHoldsItsStartPoseAndNeverYields) {
   EXPECT_DOUBLE_EQ(f.reference(J::l_shoulder_pitch), start);
 }
 
+// The helper's pull by feel: what its hand sensors miss of the asked pull it adds to its force
+// lead, so that a hand whose sensor reads nothing gets a growing lead, and one that reads the
+// whole pull keeps the feed-forward alone.
+TEST(PartnerDriver, AHelperAddsWhatItsHandsDoNotFeelOfThePull) {
+  PartnerDriverConfig c;
+  c.pull_force_N = 20.0;
+  c.arm_position_kp_Nm_rad = 60.0;
+  c.position_kp_Nm_rad = 200.0;
+  auto lead_at = [&](double felt_N) {
+    PartnerDriver<Model> driver(c);
+    Fixture f;
+    driver.start(f.sensors);
+    for (auto s : {pact::hal::WrenchSite::kLeftHand, pact::hal::WrenchSite::kRightHand}) {
+      f.sensors.wrenches[static_cast<int>(s)].valid = true;
+    }
+    // The bar's pull along the sensor frames' axis that is the level sole's x at this pose.
+    Model::Configuration q;
+    for (int j = 0; j < kN; ++j) q.joint_positions_rad(j) = f.sensors.joints[j].position_rad;
+    Model::Data d;
+    Model::forward_kinematics(q, d);
+    q.base_rotation = d.frame_rotation[static_cast<int>(Model::FrameId::l_sole)].transpose().eval();
+    Model::forward_kinematics(q, d);
+    for (auto [s, fr] :
+         {std::pair{pact::hal::WrenchSite::kLeftHand, Model::FrameId::l_hand_contact},
+          std::pair{pact::hal::WrenchSite::kRightHand, Model::FrameId::r_hand_contact}}) {
+      const Eigen::Vector3d f_sensor =
+          d.frame_rotation[static_cast<int>(fr)].transpose() * Eigen::Vector3d(felt_N, 0.0, 0.0);
+      for (int k = 0; k < 3; ++k) f.sensors.wrenches[static_cast<int>(s)].wrench[k] = f_sensor(k);
+    }
+    for (double t = 0.0; t < c.start_s + 1.0; t += 1e-3) driver.command(f.sensors, t, f.cmd);
+    return f.reference(J::l_shoulder_pitch);
+  };
+  const double felt_all = lead_at(c.pull_force_N), felt_none = lead_at(0.0);
+  const double felt_more = lead_at(2.0 * c.pull_force_N);
+  EXPECT_NE(felt_none, felt_all) << "a pull not felt changes the lead";
+  EXPECT_DOUBLE_EQ(felt_more, felt_all) << "a pull felt in full (or more) adds nothing";
+}
+
 }  // namespace

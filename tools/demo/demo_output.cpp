@@ -34,7 +34,9 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (int j = 0; j < kN; ++j)
       std::fprintf(f, ",q_%s_%s_rad", agent, model::pact_icub::kJointNames[j]);
   }
-  std::fprintf(f, ",l_hand_fz_N,r_hand_fz_N,chair_force_N,base_pitch_rad\n");
+  std::fprintf(f,
+               ",l_hand_fz_N,r_hand_fz_N,chair_force_N,base_pitch_rad,ang_mom_des_x_kgm2_s,"
+               "ang_mom_des_y_kgm2_s,ang_mom_des_z_kgm2_s\n");
   for (const TickRecord& t : run.records) {
     std::fprintf(f, "%.3f,%d,%u", t.time_s, t.state, t.faults);
     for (double v : t.com_m) std::fprintf(f, ",%.6f", v);
@@ -52,8 +54,20 @@ bool write_csv(const RunSummary& run, const std::string& path) {
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_torque_Nm[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.robot_position_rad[j]);
     for (int j = 0; j < kN; ++j) std::fprintf(f, ",%.4f", t.partner_position_rad[j]);
-    std::fprintf(f, ",%.4f,%.4f,%.4f,%.6f\n", t.hand_force_z_N[0], t.hand_force_z_N[1],
-                 t.chair_force_magnitude_N, t.base_pitch_rad);
+    std::fprintf(f, ",%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f\n", t.hand_force_z_N[0],
+                 t.hand_force_z_N[1], t.chair_force_magnitude_N, t.base_pitch_rad,
+                 t.momentum_desired[3], t.momentum_desired[4], t.momentum_desired[5]);
+  }
+  return std::fclose(f) == 0;
+}
+
+bool write_joint_limits_csv(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return false;
+  std::fprintf(f, "joint,effort_Nm\n");
+  for (int j = 0; j < kN; ++j) {
+    std::fprintf(f, "%s,%.6g\n", model::pact_icub::kJointNames[j],
+                 model::pact_icub::kJointLimits[j].effort_Nm);
   }
   return std::fclose(f) == 0;
 }
@@ -173,7 +187,12 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
         static_cast<double>(pc.contact_points) / pc.steps,
         static_cast<double>(pc.constraint_rows) / pc.steps);
   }
-  if (!out_dir.empty()) std::printf("  files in %s/: sit_to_stand.csv, *.png\n", out_dir.c_str());
+  if (!out_dir.empty()) {
+    std::printf(
+        "  files in %s/: sit_to_stand.csv, joint_limits.csv (plots: tools/pact demo draws them, or "
+        "python3 tools/demo/plot_demo.py %s/sit_to_stand.csv %s)\n",
+        out_dir.c_str(), out_dir.c_str(), out_dir.c_str());
+  }
 }
 
 int run_demo(const RunOptions& given, const std::string& out_dir) {
@@ -189,8 +208,9 @@ int run_demo(const RunOptions& given, const std::string& out_dir) {
   }
   const RunSummary r = run_sit_to_stand(o);
   const std::string csv = out_dir + "/sit_to_stand.csv";
-  if (!write_csv(r, csv)) {
-    std::fprintf(stderr, "pact demo: cannot write %s\n", csv.c_str());
+  const std::string limits = out_dir + "/joint_limits.csv";
+  if (!write_csv(r, csv) || !write_joint_limits_csv(limits)) {
+    std::fprintf(stderr, "pact demo: cannot write %s or %s\n", csv.c_str(), limits.c_str());
     return 1;
   }
   print_summary(o, r, out_dir);

@@ -11,6 +11,8 @@ namespace pact::demo {
 // The plant's stepping and bench in one line, for summaries and tables.
 std::string describe_plant(const sim::PlantConfig& plant);
 bool write_csv(const RunSummary& run, const std::string& path);
+// Each robot joint's effort limit, for the torque plot's limit lines.
+bool write_joint_limits_csv(const std::string& path);
 // A table's "stood" column: yes (upright on its feet alone at the lift height), lift (at the
 // height, not upright or not on its feet alone) or no.
 const char* stood_label(const RunSummary& run);

@@ -21,10 +21,9 @@ struct ExperimentOptions {
   bool standing_tasks = true;
   // The bench: the plant's solver, contacts, joint boards, sensor noise and delay.
   sim::PlantConfig plant{};
-  // The helping partner's force lead at each hand (PartnerDriverConfig::pull_force_N): 45 N
-  // asked, of which 15-25 N reach the robot's hands (its legs carry no lead, and its loops'
-  // damping and the bar take the rest), over the 10 N the state machine waits for.
-  double partner_pull_force_N = 45.0;
+  // The helping partner's pull at each hand (PartnerDriverConfig::pull_force_N), held by feel:
+  // 25 N, two and a half times the state machine's 10 N threshold.
+  double partner_pull_force_N = 25.0;
   // The state machine's force filter (s); < 0: the firmware's (50 ms).
   double force_filter_s = -1.0;
 

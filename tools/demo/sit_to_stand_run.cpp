@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <memory>
 
+#include <unistd.h>
+
 #include "base_lean.hpp"
 #include "control/sit_to_stand_controller.hpp"
 #include "pact/sim/plant.hpp"
@@ -216,6 +218,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   records.reserve(static_cast<std::size_t>(ticks));
   const std::int64_t period_ns = std::llround(pc.period_s * 1e9);
   const auto wall_start = std::chrono::steady_clock::now();
+  const bool tty = isatty(fileno(stderr)) != 0;
   const int site_hands[2] = {static_cast<int>(hal::WrenchSite::kLeftHand),
                              static_cast<int>(hal::WrenchSite::kRightHand)};
   const int site_feet[2] = {static_cast<int>(hal::WrenchSite::kLeftFoot),
@@ -332,8 +335,10 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     records.push_back(t);
 
     if (o.progress && k % 500 == 0) {
-      std::fprintf(stderr, "\r  t = %5.1f s  state %d  CoM z %.3f m (ref %.3f)  alpha %+7.2f  ",
-                   t.time_s, t.state, t.com_m[2], t.com_desired_m[2], t.alpha);
+      // On a terminal one line rewritten in place; in a log file a line per update.
+      std::fprintf(stderr, "%s  t = %5.1f s  state %d  CoM z %.3f m (ref %.3f)  alpha %+7.2f%s",
+                   tty ? "\r" : "", t.time_s, t.state, t.com_m[2], t.com_desired_m[2], t.alpha,
+                   tty ? "  " : "\n");
     }
     backend.clock().sleep_until_ns((k + 1) * period_ns);
     if (o.model_check != nullptr) {  // what the step did
@@ -348,7 +353,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
       o.model_check->ticks.push_back(check);
     }
   }
-  if (o.progress) std::fprintf(stderr, "\n");
+  if (o.progress && tty) std::fprintf(stderr, "\n");
   for (int st = 0; st < 4; ++st) {
     if (summary.tick_count[st] > 0) summary.tick_mean_us[st] /= summary.tick_count[st];
   }

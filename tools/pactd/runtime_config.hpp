@@ -24,7 +24,10 @@ struct SimBackendSettings {
   double mass_error = 0.0;          // fraction, plant side
   bool noise = false;
   bool one_tick_delay = true;  // samples one tick old, as over a CAN bus
-  bool lockstep = false;  // true: the plant's clock (as fast as it computes); false: wall clock
+  // true: the plant's clock, as fast as it computes; false: paced by the wall clock, for a
+  // plant setting that keeps up at the loop's rate (the converged default takes about 1 ms of
+  // a 2-core host per tick, which paced would count as the firmware's overruns).
+  bool lockstep = true;
   // The plant's solver (sim_hal's SolverConfig); empty or 0: the plant's converged default.
   std::string stepper;  // exact | quick (allowed at init)
   int substeps = 0;

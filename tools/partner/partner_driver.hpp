@@ -69,15 +69,16 @@ struct PartnerDriverConfig {
   // torso's did: a helper carries its own arms.
   double arm_position_kp_Nm_rad = 0.0;
   // The helper pulls with a force, not only with a motion: its position references lead the
-  // pull's posture by tau / kp, tau = J^T f the torques that make each hand push the bar with
-  // f = pull_force_N toward the partner (-x of its level left sole: it faces the robot). A
-  // position-controlled
+  // pull's posture by tau / kp, tau = J^T f the torques that make each hand pull the bar with
+  // f toward the partner (-x of its level left sole: it faces the robot). A position-controlled
   // helper that only moves pulls with whatever its loops' tracking error gives, which the
-  // robot's yielding arms keep near zero. Ramped in over pull_force_ramp_s from start_s
-  // (minimum jerk) and held until the arms yield. Needs both boards' stiffnesses (> 0); 0 N: no
-  // force lead.
+  // robot's yielding arms keep near zero. f is pull_force_N, ramped in over pull_force_ramp_s
+  // from start_s (minimum jerk), plus an integral of the pull its own hand sensors miss (time
+  // constant pull_force_integral_s, kept within 0..pull_force_N more), as a person regulates a
+  // pull by feel; held until the arms yield. Needs both boards' stiffnesses (> 0); 0 N: none.
   double pull_force_N = 0.0;
   double pull_force_ramp_s = 0.5;
+  double pull_force_integral_s = 0.1;
   double position_kp_Nm_rad = 0.0;  // the boards' kp of the non-arm joints (torso)
 };
 
@@ -114,6 +115,7 @@ class PartnerDriver {
     held_ = q0;
     last_time_s_ = 0.0;
     yields_.fill(false);
+    pull_integral_N_.fill(0.0);
     for (J j : {J::l_shoulder_pitch, J::l_shoulder_roll, J::l_shoulder_yaw, J::l_elbow,
                 J::r_shoulder_pitch, J::r_shoulder_roll, J::r_shoulder_yaw, J::r_elbow}) {
       yields_[static_cast<int>(j)] = true;
@@ -131,7 +133,7 @@ class PartnerDriver {
         const double ramp = std::clamp(
             (t_s - config_.start_s) / std::max(config_.pull_force_ramp_s, 1e-3), 0.0, 1.0);
         const double s = ramp * ramp * ramp * (10.0 - 15.0 * ramp + 6.0 * ramp * ramp);
-        pull_lead(partner, s * config_.pull_force_N);
+        pull_lead(partner, s * config_.pull_force_N, t_s);
       }
     } else {
       const double dt_s = std::clamp(t_s - last_time_s_, 0.0, 0.01);
@@ -167,9 +169,10 @@ class PartnerDriver {
     }
   }
 
-  // pull_lead_ = J^T f / kp over both hands, f = (-force_N, 0, 0) in the axes of the partner's
-  // left sole (its base turned so that the sole is level and faces +x), the pose measured.
-  void pull_lead(const hal::AgentSensors<kJoints>& partner, double force_N) {
+  // pull_lead_ = J^T f / kp over both hands, f = (-pull, 0, 0) in the axes of the partner's
+  // left sole (its base turned so that the sole is level and faces +x), the pose measured; the
+  // pull is `force_N` plus each hand's integral of what its sensor misses of `force_N`.
+  void pull_lead(const hal::AgentSensors<kJoints>& partner, double force_N, double t_s) {
     typename Model::Configuration q;
     for (int j = 0; j < kJoints; ++j) q.joint_positions_rad(j) = partner.joints[j].position_rad;
     Model::forward_kinematics(q, data_);
@@ -179,9 +182,22 @@ class PartnerDriver {
     Model::frame_jacobians(data_);
     pull_lead_.setZero();
     using FR = typename Model::FrameId;
-    for (FR hand : {FR::l_hand_contact, FR::r_hand_contact}) {
-      const auto& J = data_.frame_jacobian[static_cast<int>(hand)];
-      pull_lead_ -= force_N * J.row(0).template tail<kJoints>().transpose();
+    const double dt_s = std::clamp(t_s - last_time_s_, 0.0, 0.01);
+    const FR hands[2] = {FR::l_hand_contact, FR::r_hand_contact};
+    const hal::WrenchSite sites[2] = {hal::WrenchSite::kLeftHand, hal::WrenchSite::kRightHand};
+    for (int h = 0; h < 2; ++h) {
+      const int frame = static_cast<int>(hands[h]);
+      const hal::WrenchSample& w = partner.wrench(sites[h]);
+      if (w.valid && config_.pull_force_integral_s > 0.0) {
+        // The bar's force on the hand, in the level sole's axes: +x is the pull it answers.
+        const Eigen::Vector3d f_sensor(w.wrench[0], w.wrench[1], w.wrench[2]);
+        const double pulled_N = (data_.frame_rotation[frame] * f_sensor).x();
+        pull_integral_N_[h] = std::clamp(
+            pull_integral_N_[h] + (force_N - pulled_N) * dt_s / config_.pull_force_integral_s, 0.0,
+            config_.pull_force_N);
+      }
+      const auto& J = data_.frame_jacobian[frame];
+      pull_lead_ -= (force_N + pull_integral_N_[h]) * J.row(0).template tail<kJoints>().transpose();
     }
     for (int j = 0; j < kJoints; ++j) {
       const double kp = yields_[j] ? config_.arm_position_kp_Nm_rad : config_.position_kp_Nm_rad;
@@ -196,8 +212,9 @@ class PartnerDriver {
   Vector held_ = Vector::Zero();        // the references sent last (rad)
   std::array<bool, kJoints> yields_{};  // the arm joints
   double last_time_s_ = 0.0;
-  Vector lead_ = Vector::Zero();       // rad, added to the measured joints while yielding
-  Vector pull_lead_ = Vector::Zero();  // rad, added to the pull's references while pulling
+  Vector lead_ = Vector::Zero();             // rad, added to the measured joints while yielding
+  Vector pull_lead_ = Vector::Zero();        // rad, added to the pull's references while pulling
+  std::array<double, 2> pull_integral_N_{};  // per hand, what the sensors missed, integrated
   typename Model::Data data_{};
 };
 

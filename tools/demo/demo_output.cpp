@@ -116,8 +116,8 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
   }
   std::printf("\n  %s", r.stood_up ? "stood up"
                         : r.at_lift_height
-                            ? "did NOT stand up: up at the lift height, but not upright "
-                              "on its feet alone"
+                            ? "did NOT stand up: at the lift height, but off an upright or "
+                              "contact bound on some tick of the final window (below)"
                             : "did NOT stand up");
   if (r.stood_from_s >= 0.0)
     std::printf(" (every standing bound held from %.2f s to the end)", r.stood_from_s);

@@ -20,7 +20,7 @@ class LoopObserver {
   virtual void loop_started() {}
   virtual void loop_finished() {}
   // Around the simulated hardware's physics step, when it runs on the loop's thread (the sim
-  // backend, paced): that work stands for the joint boards', not the firmware's.
+  // backend, paced or in lockstep): that work stands for the joint boards', not the firmware's.
   virtual void physics_begin() noexcept {}
   virtual void physics_end() noexcept {}
 };

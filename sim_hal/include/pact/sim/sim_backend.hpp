@@ -10,27 +10,31 @@
 
 namespace pact::sim {
 
-class SimClock final : public hal::Clock {
- public:
-  explicit SimClock(Plant& plant) : plant_(plant) {}
-  std::int64_t now_ns() const noexcept override { return plant_.time_ns(); }
-  hal::Status sleep_until_ns(std::int64_t t_ns) noexcept override {
-    while (plant_.time_ns() < t_ns) plant_.step();
-    return hal::Status::kOk;
-  }
-
- private:
-  Plant& plant_;
-};
-
-// Told when the simulated hardware's physics runs on the caller's thread (paced mode). ODE
-// allocates inside its step; a test that proves the firmware's thread allocation-free uses
-// this to tell the hardware's work from the firmware's.
+// Told when the simulated hardware's physics runs on the caller's thread. ODE allocates inside
+// its step; a test that proves the firmware's thread allocation-free uses this to tell the
+// hardware's work from the firmware's.
 class PhysicsObserver {
  public:
   virtual ~PhysicsObserver() = default;
   virtual void physics_begin() noexcept {}
   virtual void physics_end() noexcept {}
+};
+
+class SimClock final : public hal::Clock {
+ public:
+  explicit SimClock(Plant& plant) : plant_(plant) {}
+  std::int64_t now_ns() const noexcept override { return plant_.time_ns(); }
+  hal::Status sleep_until_ns(std::int64_t t_ns) noexcept override {
+    if (observer_) observer_->physics_begin();
+    while (plant_.time_ns() < t_ns) plant_.step();
+    if (observer_) observer_->physics_end();
+    return hal::Status::kOk;
+  }
+  void set_observer(PhysicsObserver* o) noexcept { observer_ = o; }
+
+ private:
+  Plant& plant_;
+  PhysicsObserver* observer_ = nullptr;
 };
 
 // Wall-clock pacing for the firmware executable: the loop sleeps on a real clock, and the
@@ -96,8 +100,8 @@ class SimBackend final : public hal::Backend<kPartnerJoints, kRobotJoints> {
     plant_.set_commands(Agent::kPartner, c.joints.data(), kPartnerJoints);
     return hal::Status::kOk;
   }
-  // Paced mode only.
   void set_physics_observer(PhysicsObserver* o) noexcept {
+    clock_.set_observer(o);
     if (paced_) paced_->set_observer(o);
   }
   hal::Clock& clock() noexcept override {

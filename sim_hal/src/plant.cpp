@@ -187,7 +187,7 @@ void Plant::Impl::build_bar() {
     dJointID j = dJointCreateFixed(world, nullptr);
     dJointAttach(j, s.bodies[body], bar);
     dJointSetFixed(j);
-    if (config.grip.stiffness_N_m > 0.0) {
+    if (compliant) {
       const double h = step_s(), k = config.grip.stiffness_N_m, c = config.grip.damping_N_s_m;
       dJointSetFixedParam(j, dParamERP, h * k / (h * k + c));
       dJointSetFixedParam(j, dParamCFM, 1.0 / (h * k + c));

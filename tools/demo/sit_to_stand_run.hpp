@@ -101,8 +101,7 @@ struct RunSummary {
   double final_base_tilt_rad = 0.0;
   double final_base_pitch_rad = 0.0;  // signed: < 0 leaning back, toward the chair
   // The robot's posture at the end, from its encoders: the base tilt alone can look upright
-  // while the chest is bent back onto the torso's stop or the body twisted at torso and hips
-  // (docs/simulation.md, eleventh session).
+  // while the chest is bent back onto the torso's stop or the body twisted at torso and hips.
   double final_torso_pitch_rad = 0.0;       // < 0: the chest bent back over the pelvis
   double final_twist_rad = 0.0;             // the largest |yaw| of torso and hips
   std::uint32_t final_joints_at_stop = 0;   // bit j: joint j within 0.02 rad of a limit

@@ -58,9 +58,8 @@ struct PartnerDriverConfig {
   // references follow the measured joints with this time constant, so that the bar goes where
   // the rising robot takes it. Held stiffly where the pull ended, the bar is ahead of where
   // the standing robot's hands must be, and the robot's straight arms are pulled forward. The
-  // torso keeps the pose the pull ended in: yielding too, it sank under its own weight (its
-  // references followed its sag), from 0.46 to 0.89 rad of pitch in 15 s, onto the bar, and
-  // the robot carried it, leaning back 20 degrees (docs/simulation.md, tenth session).
+  // torso keeps the pose the pull ended in: a torso whose references followed it would sink
+  // under its own weight onto the bar, for the robot to carry.
   double release_s = 4.5;
   double release_time_constant_s = 0.5;
   // Yielding, each arm reference leads the measured joint by the arm's gravity torque over its
@@ -153,15 +152,21 @@ class PartnerDriver {
   const PartnerDriverConfig& config() const { return config_; }
 
  private:
-  // lead_ = g(q) / kp on the yielding joints, g the model's gravity torques at the measured
-  // joints with the base turned so that the left sole is level (the partner stands on it).
-  void arm_gravity_lead(const hal::AgentSensors<kJoints>& partner) {
+  // Forward kinematics at the measured joints, the base turned so that the left sole is level
+  // (the partner stands on it): the model's world axes are then the sole's.
+  void level_sole_kinematics(const hal::AgentSensors<kJoints>& partner) {
     typename Model::Configuration q;
     for (int j = 0; j < kJoints; ++j) q.joint_positions_rad(j) = partner.joints[j].position_rad;
     Model::forward_kinematics(q, data_);
     q.base_rotation =
         data_.frame_rotation[static_cast<int>(Model::FrameId::l_sole)].transpose().eval();
     Model::forward_kinematics(q, data_);
+  }
+
+  // lead_ = g(q) / kp on the yielding joints, g the model's gravity torques at the measured
+  // joints with the base turned so that the left sole is level (the partner stands on it).
+  void arm_gravity_lead(const hal::AgentSensors<kJoints>& partner) {
+    level_sole_kinematics(partner);
     Model::spatial_inertias(data_);
     Model::gravity_forces(data_);
     for (int j = 0; j < kJoints; ++j) {
@@ -173,12 +178,7 @@ class PartnerDriver {
   // left sole (its base turned so that the sole is level and faces +x), the pose measured; the
   // pull is `force_N` plus each hand's integral of what its sensor misses of `force_N`.
   void pull_lead(const hal::AgentSensors<kJoints>& partner, double force_N, double t_s) {
-    typename Model::Configuration q;
-    for (int j = 0; j < kJoints; ++j) q.joint_positions_rad(j) = partner.joints[j].position_rad;
-    Model::forward_kinematics(q, data_);
-    q.base_rotation =
-        data_.frame_rotation[static_cast<int>(Model::FrameId::l_sole)].transpose().eval();
-    Model::forward_kinematics(q, data_);
+    level_sole_kinematics(partner);
     Model::frame_jacobians(data_);
     pull_lead_.setZero();
     using FR = typename Model::FrameId;

@@ -79,8 +79,8 @@ struct BaseOrientationTask {
 // the accelerations they ask for are met in the coupled model, whose bar gives way where the
 // plant's rigid one does not, so the torque planned for them ends as the bar's internal force,
 // and 7 of 20 mass-error seeds stood 15-21 degrees back. These torques are not planned by the
-// QP, so they act on the plant whatever the model predicts of them (docs/simulation.md,
-// fourteenth session).
+// QP, so they act on the plant whatever the model predicts of them (measured on the earlier,
+// unconverged bench of docs/simulation.md).
 struct PelvisTiltFeedback {
   bool enabled = true;
   double stiffness_Nm_rad = 10.0;  // per hip and on the torso
@@ -96,7 +96,7 @@ struct PelvisTiltFeedback {
 // does not swamp the hip's). The postural torque alone, pulled toward tau_0 in torque space,
 // does not move these joints: in the closed chain of feet, arms and bar its torques end as
 // internal forces, and the robot stood twisted 16-32 degrees at torso and hips, its chest on
-// the torso's back stop (docs/simulation.md, eleventh session).
+// the torso's back stop (on the earlier bench of docs/simulation.md).
 struct StandingPostureTask {
   bool enabled = true;
   double weight = 1.0;           // per (N m)^2, as the momentum rows' N^2 and (N m)^2
@@ -141,7 +141,7 @@ struct ControllerConfig {
   StandingPostureTask standing_posture{};
   // The pelvis and posture tasks' weights and the tilt feedback's torques rise linearly over
   // this long once standing (0: at once). Before the feedback, 0.5, 1 and 2 s each stood 6 of
-  // the 11 runs, at once 5 (docs/simulation.md, twelfth session).
+  // the 11 runs, at once 5 (on the earlier bench of docs/simulation.md).
   double standing_tasks_ramp_s = 1.0;
   // Once standing, the arms' postural weight in the QP times this (1: as the other joints).
   // At 1 the QP held 17-20 N m on each shoulder roll, squeezing the bar: in the coupled model

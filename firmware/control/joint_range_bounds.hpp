@@ -16,7 +16,7 @@ struct AccelerationBounds {
 // further, that is to stop within h: not to be back inside at once. Getting back within h from
 // 0.05 rad past the bound takes 10 rad/s^2, which in the closed chain of feet, arms and bar
 // costs tens of N m on every joint of the loop; asked of an elbow on its stop it made the QP's
-// solution jump from tick to tick until the lift fell (docs/simulation.md, tenth session).
+// solution jump from tick to tick until the lift fell.
 inline AccelerationBounds joint_range_acceleration_bounds(double q_rad, double dq_rad_s,
                                                           double lower_rad, double upper_rad,
                                                           double h_s) noexcept {

@@ -2,6 +2,10 @@
 // L(k, i) is non-zero only where DoF i is an ancestor of DoF k, so the factorization and the
 // solves are unrolled over exactly those pairs.
 
+#include <map>
+#include <string>
+#include <utility>
+
 #include "code_writer.hpp"
 #include "emit.hpp"
 
@@ -59,23 +63,83 @@ std::string emit_factorization_source(const EmitContext& c) {
   const auto order = dof_order(c);
   // Everything here is unrolled over the non-zero pairs of L. Measured both ways (see
   // docs/benchmarks.md): as loops over constant ancestor tables the factorization alone is 2.4x
-  // slower, which costs the controller tick more than the instruction-cache misses of its 34 KB.
+  // slower, which costs the controller tick more than the instruction-cache misses of its code.
+  //
+  // Written as single-assignment locals: each entry of M is read once, each entry of L and D
+  // stored once, and the Schur complements stay in registers instead of a copy of M updated in
+  // place. Every joint has the six base DoFs among its ancestors, so most of the work is on the
+  // base columns: a joint row's six base entries are one Vector6 (two-wide vector arithmetic),
+  // and each joint's rank-1 update of the 6 x 6 base block is applied column by column to the
+  // lower triangle. The base block is factorized last, as scalars.
   w.open("void factorize_mass_matrix(Data& d)");
-  w.line("MassMatrix& H = d.mass_factor;");
-  w.line("H = d.mass_matrix;");
-  w.line("double a;");
-  leaves_first(parent, order, [&](int k, const std::vector<int>& anc) {
-    w.line("d.mass_factor_inv_diagonal(", k, ") = 1.0 / H(", k, ", ", k, ");");
-    for (std::size_t n = 0; n < anc.size(); ++n) {
-      const int i = anc[n];
-      w.line("a = H(", k, ", ", i, ") * d.mass_factor_inv_diagonal(", k, ");");
-      for (std::size_t m = n; m < anc.size(); ++m) {
-        const int j = anc[m];
-        w.line("H(", i, ", ", j, ") -= a * H(", k, ", ", j, ");");
+  w.line("const MassMatrix& M = d.mass_matrix;");
+  w.line("MassMatrix& L = d.mass_factor;  // only the entries below are ever written");
+  w.line("Eigen::Matrix<double, 6, 6> S = M.topLeftCorner<6, 6>();  // base block, lower half");
+  {
+    std::map<std::pair<int, int>, std::string> current;  // (row, ancestor column) -> name
+    std::map<int, std::string> base_row;                 // joint row -> its base part
+    int next = 0;
+    auto value = [&](int i, int j) {
+      const auto it = current.find({i, j});
+      if (it != current.end()) return it->second;
+      const std::string at = "(" + std::to_string(i) + ", " + std::to_string(j) + ")";
+      return (i < 6 && j < 6 ? "S" : "M") + at;  // the base block once every joint is done
+    };
+    auto base_of = [&](int i) {
+      const auto it = base_row.find(i);
+      if (it != base_row.end()) return it->second;
+      return "M.col(" + std::to_string(i) + ").head<6>()";
+    };
+    leaves_first(parent, order, [&](int k, const std::vector<int>& anc) {
+      const std::string r = "r" + std::to_string(k);
+      w.line("const double ", r, " = 1.0 / ", value(k, k), ";");
+      w.line("d.mass_factor_inv_diagonal(", k, ") = ", r, ";");
+      if (k < 6) {  // a base DoF: its ancestors are the base DoFs before it
+        for (std::size_t n = 0; n < anc.size(); ++n) {
+          const int i = anc[n];
+          const std::string a = "l" + std::to_string(next++);
+          w.line("const double ", a, " = ", value(k, i), " * ", r, ";");
+          for (std::size_t m = n; m < anc.size(); ++m) {
+            const int j = anc[m];
+            const std::string t = "t" + std::to_string(next++);
+            w.line("const double ", t, " = ", value(i, j), " - ", a, " * ", value(k, j), ";");
+            current[{i, j}] = t;
+          }
+          w.line("L(", k, ", ", i, ") = ", a, ";");
+        }
+        return;
       }
-      w.line("H(", k, ", ", i, ") = a;");
-    }
-  });
+      std::vector<int> joints;  // the joint ancestors, nearest first; the base DoFs follow
+      for (const int i : anc) {
+        if (i >= 6) joints.push_back(i);
+      }
+      const std::string bk = base_of(k);
+      for (std::size_t n = 0; n < joints.size(); ++n) {
+        const int i = joints[n];
+        const std::string a = "l" + std::to_string(next++);
+        w.line("const double ", a, " = ", value(k, i), " * ", r, ";");
+        for (std::size_t m = n; m < joints.size(); ++m) {
+          const int j = joints[m];
+          const std::string t = "t" + std::to_string(next++);
+          w.line("const double ", t, " = ", value(i, j), " - ", a, " * ", value(k, j), ";");
+          current[{i, j}] = t;
+        }
+        const std::string b = "b" + std::to_string(next++);
+        w.line("const Vector6 ", b, " = ", base_of(i), " - ", a, " * ", bk, ";");
+        base_row[i] = b;
+        w.line("L(", k, ", ", i, ") = ", a, ";");
+      }
+      // L's base entries, and the rank-1 update of the base block's lower triangle
+      const std::string c = "c" + std::to_string(next++);
+      w.line("const Vector6 ", c, " = ", r, " * ", bk, ";");
+      for (int j = 0; j < 6; ++j) w.line("L(", k, ", ", j, ") = ", c, "(", j, ");");
+      for (int j = 0; j < 6; ++j) {
+        const int from = j & ~1;  // whole two-wide packets
+        w.line("S.col(", j, ").segment<", 6 - from, ">(", from, ") -= ", c, ".segment<", 6 - from,
+               ">(", from, ") * ", bk, "(", j, ");");
+      }
+    });
+  }
   w.close();
   w.blank();
   // x <- L^-T x alone: with D it gives Q M^-1 Q^T = (L^-T Q^T)^T D^-1 (L^-T Q^T). A frame

@@ -37,14 +37,16 @@ void emit_forward_kinematics(CodeWriter& w, const EmitContext& c) {
   w.open("void forward_kinematics(const Configuration& q, Data& d)");
   w.line("d.body_rotation[0] = q.base_rotation;");
   w.line("d.body_position_m[0] = q.base_position_m;");
+  w.line("double sine[kNumJoints], cosine[kNumJoints];");
+  w.line("joint_sincos(q.joint_positions_rad, sine, cosine);");
   for (std::size_t i = 1; i < t.topological.size(); ++i) {
     const int k = t.topological[i];
     const Body& b = t.bodies[k];
     w.open("");
     w.line("// body ", k, ": joint ", b.joint, " moves ", b.link);
     w.line("const Matrix3& Rp = d.body_rotation[", b.parent, "];");
-    w.line("const double c = std::cos(q.joint_positions_rad(", k - 1, "));");
-    w.line("const double s = std::sin(q.joint_positions_rad(", k - 1, "));");
+    w.line("const double c = cosine[", k - 1, "];");
+    w.line("const double s = sine[", k - 1, "];");
     emit_rotation_times_constant(w, "Rp", b.parent_X_body.R, "a");
     w.line("Matrix3& R = d.body_rotation[", k, "];");
     for (int r = 0; r < 3; ++r) {
@@ -178,6 +180,56 @@ void emit_data_constructor(CodeWriter& w) {
 
 }  // namespace
 
+// sin and cos of all joint positions at once. The library's sincos takes about 15 ns a joint,
+// as much as the rest of forward kinematics; this one is branch-free, so the compiler runs two
+// joints per instruction. x = n pi/2 + r with |r| <= pi/4 (Cody-Waite reduction in two parts),
+// the fdlibm polynomial kernels on r (below an ulp there), then the quadrant of n. Beyond 1e5 rad
+// (a continuous joint wound many times) and for non-finite input, std::sin and std::cos take over.
+void emit_joint_sincos(CodeWriter& w) {
+  w.open("void joint_sincos(const JointVector& q, double* sine, double* cosine)");
+  w.line("const double* x = q.data();");
+  w.line("double quadrant[kNumJoints];");
+  w.open("for (int j = 0; j < kNumJoints; ++j)");
+  w.line(
+      "constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to integer");
+  w.line("const double n = (x[j] * 6.36619772367581382433e-01 + kRound) - kRound;");
+  w.line(
+      "const double r = (x[j] - n * 1.57079632673412561417e+00) - n * 6.07710050650619224932e-11;");
+  w.line("const double z = r * r;");
+  w.line("const double ps = 8.33333333332248946124e-03 +");
+  w.line("                  z * (-1.98412698298579493134e-04 +");
+  w.line("                       z * (2.75573137070700676789e-06 +");
+  w.line(
+      "                            z * (-2.50507602534068634195e-08 + z * "
+      "1.58969099521155010221e-10)));");
+  w.line("const double pc = z * (4.16666666666666019037e-02 +");
+  w.line("                       z * (-1.38888888888741095749e-03 +");
+  w.line("                            z * (2.48015872894767294178e-05 +");
+  w.line("                                 z * (-2.75573143513906633035e-07 +");
+  w.line("                                      z * (2.08757232129817482790e-09 +");
+  w.line("                                           z * -1.13596475577881948265e-11)))));");
+  w.line("const double hz = 0.5 * z;");
+  w.line("const double one_minus_hz = 1.0 - hz;");
+  w.line("quadrant[j] = n;");
+  w.line("sine[j] = r + (z * r) * (-1.66666666666666324348e-01 + z * ps);");
+  w.line("cosine[j] = one_minus_hz + (((1.0 - one_minus_hz) - hz) + z * pc);");
+  w.close();
+  w.line("// sin(x) = sin r cos(n pi/2) + cos r sin(n pi/2), the factors exactly 0 or +-1");
+  w.line("constexpr double kCos[4] = {1.0, 0.0, -1.0, 0.0}, kSin[4] = {0.0, 1.0, 0.0, -1.0};");
+  w.open("for (int j = 0; j < kNumJoints; ++j)");
+  w.open("if (!(std::abs(x[j]) <= 1e5))");
+  w.line("sine[j] = std::sin(x[j]);");
+  w.line("cosine[j] = std::cos(x[j]);");
+  w.line("continue;");
+  w.close();
+  w.line("const int n = static_cast<int>(quadrant[j]) & 3;");
+  w.line("const double sr = sine[j], cr = cosine[j];");
+  w.line("sine[j] = sr * kCos[n] + cr * kSin[n];");
+  w.line("cosine[j] = cr * kCos[n] - sr * kSin[n];");
+  w.close();
+  w.close();
+}
+
 std::string emit_kinematics_source(const EmitContext& c) {
   CodeWriter w(c.banner_for("Forward kinematics, velocities, frame Jacobians and dJ*nu."));
   w.line("#include <cmath>");
@@ -187,6 +239,12 @@ std::string emit_kinematics_source(const EmitContext& c) {
   w.open_namespace(c.ns());
   w.blank();
   emit_data_constructor(w);
+  w.blank();
+  w.open_namespace("");
+  w.blank();
+  emit_joint_sincos(w);
+  w.blank();
+  w.line("}  // namespace");
   w.blank();
   emit_forward_kinematics(w, c);
   w.blank();

@@ -37,14 +37,59 @@ Data::Data() {
   centroidal_momentum.setZero();
 }
 
+namespace {
+
+void joint_sincos(const JointVector& q, double* sine, double* cosine) {
+  const double* x = q.data();
+  double quadrant[kNumJoints];
+  for (int j = 0; j < kNumJoints; ++j) {
+    constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to integer
+    const double n = (x[j] * 6.36619772367581382433e-01 + kRound) - kRound;
+    const double r = (x[j] - n * 1.57079632673412561417e+00) - n * 6.07710050650619224932e-11;
+    const double z = r * r;
+    const double ps = 8.33333333332248946124e-03 +
+                      z * (-1.98412698298579493134e-04 +
+                           z * (2.75573137070700676789e-06 +
+                                z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)));
+    const double pc = z * (4.16666666666666019037e-02 +
+                           z * (-1.38888888888741095749e-03 +
+                                z * (2.48015872894767294178e-05 +
+                                     z * (-2.75573143513906633035e-07 +
+                                          z * (2.08757232129817482790e-09 +
+                                               z * -1.13596475577881948265e-11)))));
+    const double hz = 0.5 * z;
+    const double one_minus_hz = 1.0 - hz;
+    quadrant[j] = n;
+    sine[j] = r + (z * r) * (-1.66666666666666324348e-01 + z * ps);
+    cosine[j] = one_minus_hz + (((1.0 - one_minus_hz) - hz) + z * pc);
+  }
+  // sin(x) = sin r cos(n pi/2) + cos r sin(n pi/2), the factors exactly 0 or +-1
+  constexpr double kCos[4] = {1.0, 0.0, -1.0, 0.0}, kSin[4] = {0.0, 1.0, 0.0, -1.0};
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (!(std::abs(x[j]) <= 1e5)) {
+      sine[j] = std::sin(x[j]);
+      cosine[j] = std::cos(x[j]);
+      continue;
+    }
+    const int n = static_cast<int>(quadrant[j]) & 3;
+    const double sr = sine[j], cr = cosine[j];
+    sine[j] = sr * kCos[n] + cr * kSin[n];
+    cosine[j] = cr * kCos[n] - sr * kSin[n];
+  }
+}
+
+}  // namespace
+
 void forward_kinematics(const Configuration& q, Data& d) {
   d.body_rotation[0] = q.base_rotation;
   d.body_position_m[0] = q.base_position_m;
+  double sine[kNumJoints], cosine[kNumJoints];
+  joint_sincos(q.joint_positions_rad, sine, cosine);
   {
     // body 12: joint l_hip_pitch moves l_hip_1
     const Matrix3& Rp = d.body_rotation[0];
-    const double c = std::cos(q.joint_positions_rad(11));
-    const double s = std::sin(q.joint_positions_rad(11));
+    const double c = cosine[11];
+    const double s = sine[11];
     const double a00 = Rp(0, 0);
     const double a01 = Rp(0, 2);
     const double a02 = -Rp(0, 1);
@@ -71,8 +116,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 13: joint l_hip_roll moves l_hip_2
     const Matrix3& Rp = d.body_rotation[12];
-    const double c = std::cos(q.joint_positions_rad(12));
-    const double s = std::sin(q.joint_positions_rad(12));
+    const double c = cosine[12];
+    const double s = sine[12];
     const double a00 = -Rp(0, 1);
     const double a01 = -Rp(0, 2);
     const double a02 = Rp(0, 0);
@@ -99,8 +144,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 14: joint l_hip_yaw moves l_upper_leg
     const Matrix3& Rp = d.body_rotation[13];
-    const double c = std::cos(q.joint_positions_rad(13));
-    const double s = std::sin(q.joint_positions_rad(13));
+    const double c = cosine[13];
+    const double s = sine[13];
     const double a00 = Rp(0, 2);
     const double a01 = Rp(0, 1);
     const double a02 = -Rp(0, 0);
@@ -127,8 +172,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 15: joint l_knee moves l_lower_leg
     const Matrix3& Rp = d.body_rotation[14];
-    const double c = std::cos(q.joint_positions_rad(14));
-    const double s = std::sin(q.joint_positions_rad(14));
+    const double c = cosine[14];
+    const double s = sine[14];
     const double a00 = Rp(0, 0);
     const double a01 = Rp(0, 2);
     const double a02 = -Rp(0, 1);
@@ -155,8 +200,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 16: joint l_ankle_pitch moves l_ankle_1
     const Matrix3& Rp = d.body_rotation[15];
-    const double c = std::cos(q.joint_positions_rad(15));
-    const double s = std::sin(q.joint_positions_rad(15));
+    const double c = cosine[15];
+    const double s = sine[15];
     const double a00 = Rp(0, 0);
     const double a01 = -Rp(0, 1);
     const double a02 = -Rp(0, 2);
@@ -183,8 +228,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 17: joint l_ankle_roll moves l_foot
     const Matrix3& Rp = d.body_rotation[16];
-    const double c = std::cos(q.joint_positions_rad(16));
-    const double s = std::sin(q.joint_positions_rad(16));
+    const double c = cosine[16];
+    const double s = sine[16];
     const double a00 = Rp(0, 1);
     const double a01 = Rp(0, 2);
     const double a02 = Rp(0, 0);
@@ -211,8 +256,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 18: joint r_hip_pitch moves r_hip_1
     const Matrix3& Rp = d.body_rotation[0];
-    const double c = std::cos(q.joint_positions_rad(17));
-    const double s = std::sin(q.joint_positions_rad(17));
+    const double c = cosine[17];
+    const double s = sine[17];
     const double a00 = Rp(0, 0);
     const double a01 = Rp(0, 2);
     const double a02 = -Rp(0, 1);
@@ -239,8 +284,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 19: joint r_hip_roll moves r_hip_2
     const Matrix3& Rp = d.body_rotation[18];
-    const double c = std::cos(q.joint_positions_rad(18));
-    const double s = std::sin(q.joint_positions_rad(18));
+    const double c = cosine[18];
+    const double s = sine[18];
     const double a00 = Rp(0, 1);
     const double a01 = -Rp(0, 2);
     const double a02 = -Rp(0, 0);
@@ -267,8 +312,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 20: joint r_hip_yaw moves r_upper_leg
     const Matrix3& Rp = d.body_rotation[19];
-    const double c = std::cos(q.joint_positions_rad(19));
-    const double s = std::sin(q.joint_positions_rad(19));
+    const double c = cosine[19];
+    const double s = sine[19];
     const double a00 = -Rp(0, 2);
     const double a01 = -Rp(0, 1);
     const double a02 = -Rp(0, 0);
@@ -295,8 +340,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 21: joint r_knee moves r_lower_leg
     const Matrix3& Rp = d.body_rotation[20];
-    const double c = std::cos(q.joint_positions_rad(20));
-    const double s = std::sin(q.joint_positions_rad(20));
+    const double c = cosine[20];
+    const double s = sine[20];
     const double a00 = Rp(0, 0);
     const double a01 = -Rp(0, 2);
     const double a02 = Rp(0, 1);
@@ -323,8 +368,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 22: joint r_ankle_pitch moves r_ankle_1
     const Matrix3& Rp = d.body_rotation[21];
-    const double c = std::cos(q.joint_positions_rad(21));
-    const double s = std::sin(q.joint_positions_rad(21));
+    const double c = cosine[21];
+    const double s = sine[21];
     const double a00 = Rp(0, 0);
     const double a01 = -Rp(0, 1);
     const double a02 = -Rp(0, 2);
@@ -351,8 +396,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 23: joint r_ankle_roll moves r_foot
     const Matrix3& Rp = d.body_rotation[22];
-    const double c = std::cos(q.joint_positions_rad(22));
-    const double s = std::sin(q.joint_positions_rad(22));
+    const double c = cosine[22];
+    const double s = sine[22];
     const double a00 = -Rp(0, 1);
     const double a01 = Rp(0, 2);
     const double a02 = -Rp(0, 0);
@@ -379,8 +424,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 1: joint torso_pitch moves torso_1
     const Matrix3& Rp = d.body_rotation[0];
-    const double c = std::cos(q.joint_positions_rad(0));
-    const double s = std::sin(q.joint_positions_rad(0));
+    const double c = cosine[0];
+    const double s = sine[0];
     const double a00 = Rp(0, 0);
     const double a01 = -Rp(0, 2);
     const double a02 = Rp(0, 1);
@@ -407,8 +452,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 2: joint torso_roll moves torso_2
     const Matrix3& Rp = d.body_rotation[1];
-    const double c = std::cos(q.joint_positions_rad(1));
-    const double s = std::sin(q.joint_positions_rad(1));
+    const double c = cosine[1];
+    const double s = sine[1];
     const double a00 = -Rp(0, 1);
     const double a01 = Rp(0, 2);
     const double a02 = -Rp(0, 0);
@@ -435,8 +480,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 3: joint torso_yaw moves chest
     const Matrix3& Rp = d.body_rotation[2];
-    const double c = std::cos(q.joint_positions_rad(2));
-    const double s = std::sin(q.joint_positions_rad(2));
+    const double c = cosine[2];
+    const double s = sine[2];
     const double a00 = -Rp(0, 2);
     const double a01 = -Rp(0, 1);
     const double a02 = -Rp(0, 0);
@@ -463,8 +508,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 4: joint l_shoulder_pitch moves l_shoulder_1
     const Matrix3& Rp = d.body_rotation[3];
-    const double c = std::cos(q.joint_positions_rad(3));
-    const double s = std::sin(q.joint_positions_rad(3));
+    const double c = cosine[3];
+    const double s = sine[3];
     const double a00 = Rp(0, 0);
     const double a01 = Rp(0, 2);
     const double a02 = -Rp(0, 1);
@@ -491,8 +536,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 5: joint l_shoulder_roll moves l_shoulder_2
     const Matrix3& Rp = d.body_rotation[4];
-    const double c = std::cos(q.joint_positions_rad(4));
-    const double s = std::sin(q.joint_positions_rad(4));
+    const double c = cosine[4];
+    const double s = sine[4];
     const double a00 = Rp(0, 1);
     const double a01 = Rp(0, 2);
     const double a02 = Rp(0, 0);
@@ -519,8 +564,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 6: joint l_shoulder_yaw moves l_upper_arm
     const Matrix3& Rp = d.body_rotation[5];
-    const double c = std::cos(q.joint_positions_rad(5));
-    const double s = std::sin(q.joint_positions_rad(5));
+    const double c = cosine[5];
+    const double s = sine[5];
     const double a00 = Rp(0, 2);
     const double a01 = -Rp(0, 1);
     const double a02 = Rp(0, 0);
@@ -547,8 +592,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 7: joint l_elbow moves l_forearm
     const Matrix3& Rp = d.body_rotation[6];
-    const double c = std::cos(q.joint_positions_rad(6));
-    const double s = std::sin(q.joint_positions_rad(6));
+    const double c = cosine[6];
+    const double s = sine[6];
     const double a00 = Rp(0, 0);
     const double a01 = -Rp(0, 2);
     const double a02 = Rp(0, 1);
@@ -575,8 +620,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 8: joint r_shoulder_pitch moves r_shoulder_1
     const Matrix3& Rp = d.body_rotation[3];
-    const double c = std::cos(q.joint_positions_rad(7));
-    const double s = std::sin(q.joint_positions_rad(7));
+    const double c = cosine[7];
+    const double s = sine[7];
     const double a00 = Rp(0, 0);
     const double a01 = Rp(0, 2);
     const double a02 = -Rp(0, 1);
@@ -603,8 +648,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 9: joint r_shoulder_roll moves r_shoulder_2
     const Matrix3& Rp = d.body_rotation[8];
-    const double c = std::cos(q.joint_positions_rad(8));
-    const double s = std::sin(q.joint_positions_rad(8));
+    const double c = cosine[8];
+    const double s = sine[8];
     const double a00 = -Rp(0, 1);
     const double a01 = Rp(0, 2);
     const double a02 = -Rp(0, 0);
@@ -631,8 +676,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 10: joint r_shoulder_yaw moves r_upper_arm
     const Matrix3& Rp = d.body_rotation[9];
-    const double c = std::cos(q.joint_positions_rad(9));
-    const double s = std::sin(q.joint_positions_rad(9));
+    const double c = cosine[9];
+    const double s = sine[9];
     const double a00 = -Rp(0, 2);
     const double a01 = Rp(0, 1);
     const double a02 = Rp(0, 0);
@@ -659,8 +704,8 @@ void forward_kinematics(const Configuration& q, Data& d) {
   {
     // body 11: joint r_elbow moves r_forearm
     const Matrix3& Rp = d.body_rotation[10];
-    const double c = std::cos(q.joint_positions_rad(10));
-    const double s = std::sin(q.joint_positions_rad(10));
+    const double c = cosine[10];
+    const double s = sine[10];
     const double a00 = Rp(0, 0);
     const double a01 = Rp(0, 2);
     const double a02 = -Rp(0, 1);

@@ -7,58 +7,29 @@
 namespace pact::codegen {
 namespace {
 
-std::string at(const std::string& m, int r, int k) {
-  return m + "(" + std::to_string(r) + ", " + std::to_string(k) + ")";
-}
-
 void emit_spatial_inertias(CodeWriter& w, const EmitContext& c) {
-  const auto& t = c.tree;
+  (void)c;
   w.open("void spatial_inertias(Data& d)");
   w.line("const Vector3& pB = d.body_position_m[0];");
-  for (std::size_t k = 0; k < t.bodies.size(); ++k) {
-    const Body& b = t.bodies[k];
-    const Eigen::Matrix3d& I = b.inertia_kgm2;
-    w.open("");
-    w.line("// body ", k, ": ", b.link, ", ", literal(b.mass_kg), " kg");
-    w.line("const Matrix3& R = d.body_rotation[", k, "];");
-    w.line("SpatialInertia& s = d.body_inertia[", k, "];");
-    w.line("s.mass_kg = ", literal(b.mass_kg), ";");
-    w.line("Vector3 c;  // CoM relative to the base origin, world axes");
-    for (int r = 0; r < 3; ++r) {
-      std::vector<std::pair<double, std::string>> terms;
-      if (k > 0)
-        terms.emplace_back(1.0, "(d.body_position_m[" + std::to_string(k) + "](" +
-                                    std::to_string(r) + ") - pB(" + std::to_string(r) + "))");
-      for (int i = 0; i < 3; ++i) terms.emplace_back(b.com_m(i), at("R", r, i));
-      w.line("c(", r, ") = ", linear_combination(terms), ";");
-    }
-    w.line("s.first_moment_kgm = s.mass_kg * c;");
-    // T = R * I (I constant), then W = T * R^T, symmetric.
-    for (int r = 0; r < 3; ++r) {
-      for (int k2 = 0; k2 < 3; ++k2) {
-        std::vector<std::pair<double, std::string>> terms;
-        for (int i = 0; i < 3; ++i) terms.emplace_back(I(i, k2), at("R", r, i));
-        w.line("const double t", r, k2, " = ", linear_combination(terms), ";");
-      }
-    }
-    w.line("const double cc = c.squaredNorm();");
-    for (int r = 0; r < 3; ++r) {
-      for (int k2 = r; k2 < 3; ++k2) {
-        std::string rot;
-        for (int i = 0; i < 3; ++i) {
-          rot += (i ? " + " : "") + std::string("t") + std::to_string(r) + std::to_string(i) +
-                 " * " + at("R", k2, i);
-        }
-        const std::string parallel = std::string("s.mass_kg * (") + (r == k2 ? "cc - " : "-") +
-                                     "c(" + std::to_string(r) + ") * c(" + std::to_string(k2) +
-                                     "))";
-        w.line("s.rotational_kgm2(", r, ", ", k2, ") = ", rot, " + ", parallel, ";");
-        if (r != k2)
-          w.line("s.rotational_kgm2(", k2, ", ", r, ") = s.rotational_kgm2(", r, ", ", k2, ");");
-      }
-    }
-    w.close();
-  }
+  w.open("for (int k = 0; k < kNumBodies; ++k)");
+  w.line("const BodyTable& b = kBodies[k];");
+  w.line("const Matrix3& R = d.body_rotation[k];");
+  w.line("SpatialInertia& s = d.body_inertia[k];");
+  w.line("const double* i = b.inertia_kgm2;");
+  w.line("Matrix3 I;");
+  w.line("I << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];");
+  w.line("// CoM relative to the base origin, world axes");
+  w.line(
+      "const Vector3 c = (d.body_position_m[k] - pB) + R * Vector3(b.com_m[0], b.com_m[1], "
+      "b.com_m[2]);");
+  w.line("s.mass_kg = b.mass_kg;");
+  w.line("s.first_moment_kgm = b.mass_kg * c;");
+  w.line("const Matrix3 T = R * I;");
+  w.line("s.rotational_kgm2.noalias() = T * R.transpose();");
+  w.line(
+      "s.rotational_kgm2 += b.mass_kg * (c.squaredNorm() * Matrix3::Identity() - c * "
+      "c.transpose());");
+  w.close();
   w.close();
 }
 

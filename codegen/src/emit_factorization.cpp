@@ -2,6 +2,7 @@
 // L(k, i) is non-zero only where DoF i is an ancestor of DoF k, so the factorization and the
 // solves are unrolled over exactly those pairs.
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <utility>
@@ -61,84 +62,110 @@ std::string emit_factorization_source(const EmitContext& c) {
   w.blank();
   const auto parent = dof_parents(c);
   const auto order = dof_order(c);
-  // Everything here is unrolled over the non-zero pairs of L. Measured both ways (see
-  // docs/benchmarks.md): as loops over constant ancestor tables the factorization alone is 2.4x
-  // slower, which costs the controller tick more than the instruction-cache misses of its code.
-  //
-  // Written as single-assignment locals: each entry of M is read once, each entry of L and D
-  // stored once, and the Schur complements stay in registers instead of a copy of M updated in
-  // place. Every joint has the six base DoFs among its ancestors, so most of the work is on the
-  // base columns: a joint row's six base entries are one Vector6 (two-wide vector arithmetic),
-  // and each joint's rank-1 update of the 6 x 6 base block is applied column by column to the
-  // lower triangle. The base block is factorized last, as scalars.
+  // The factorization, joints first (leaves first), then the base block. A joint row is held
+  // as its entries on its joint ancestors (packed, nearest first), its diagonal, and its six
+  // base entries as one Vector6, so most of the work (every joint has the six base DoFs among
+  // its ancestors) is two-wide vector arithmetic. Because the ancestors of a joint's ancestor i
+  // are the joint's own ancestors beyond i, the update of row i is one contiguous axpy of the
+  // packed rows. A loop over constant tables: unrolled over every pair it was 26 KB of code,
+  // slower in the per-agent bundle than these few hundred bytes. The 6 x 6 base block takes
+  // every joint's rank-1 update on its lower triangle, and is factorized last, unrolled.
+  std::vector<int> joint_order;  // leaves first
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    if (*it >= 6) joint_order.push_back(*it);
+  }
+  std::vector<int> start(static_cast<std::size_t>(c.num_dofs()), 0),
+      count(static_cast<std::size_t>(c.num_dofs()), 0), packed;
+  for (int k = 6; k < c.num_dofs(); ++k) {
+    start[k] = static_cast<int>(packed.size());
+    for (const int i : ancestors(parent, k)) {
+      if (i >= 6) packed.push_back(i);
+    }
+    count[k] = static_cast<int>(packed.size()) - start[k];
+  }
+  auto table = [&](const char* name, const std::vector<int>& v, std::size_t from) {
+    std::string line = "constexpr int " + std::string(name) + "[] = {";
+    for (std::size_t i = from; i < v.size(); ++i)
+      line += (i > from ? ", " : "") + std::to_string(v[i]);
+    if (v.size() == from) line += "0";  // no empty arrays
+    w.line(line, "};");
+  };
+  w.open_namespace("");
+  w.line(
+      "// Joint DoFs in elimination order, and each joint DoF's joint ancestors (nearest first):");
+  w.line("// kAncestors[kFirst[k - 6] ...] holds kCount[k - 6] of them.");
+  table("kEliminationOrder", joint_order, 0);
+  table("kFirst", start, 6);
+  table("kCount", count, 6);
+  table("kAncestors", packed, 0);
+  w.line("constexpr int kNumPacked = ", std::max<std::size_t>(packed.size(), 1), ";");
+  w.line("}  // namespace");
+  w.blank();
   w.open("void factorize_mass_matrix(Data& d)");
   w.line("const MassMatrix& M = d.mass_matrix;");
-  w.line("MassMatrix& L = d.mass_factor;  // only the entries below are ever written");
+  w.line("MassMatrix& L = d.mass_factor;  // only the entries of L are ever written");
+  w.line("double u[kNumPacked];  // joint rows on their joint ancestors, packed");
+  w.line("double diagonal[kNumDofs];");
+  w.line("std::array<Vector6, kNumDofs> base;  // joint rows on the base DoFs");
+  w.open("for (int k = 6; k < kNumDofs; ++k)");
+  w.line("diagonal[k] = M(k, k);");
+  w.line("base[k] = M.col(k).head<6>();");
+  w.line("const int first = kFirst[k - 6];");
+  w.line("for (int n = 0; n < kCount[k - 6]; ++n) u[first + n] = M(k, kAncestors[first + n]);");
+  w.close();
   w.line("Eigen::Matrix<double, 6, 6> S = M.topLeftCorner<6, 6>();  // base block, lower half");
+  w.open("for (const int k : kEliminationOrder)");
+  w.line("const double r = 1.0 / diagonal[k];");
+  w.line("d.mass_factor_inv_diagonal(k) = r;");
+  w.line("const int first = kFirst[k - 6], count = kCount[k - 6];");
+  w.line("const Vector6& bk = base[k];");
+  w.open("for (int n = 0; n < count; ++n)");
+  w.line("const int i = kAncestors[first + n];");
+  w.line("const double a = u[first + n] * r;");
+  w.line("diagonal[i] -= a * u[first + n];");
+  w.line("double* ui = u + kFirst[i - 6];");
+  w.line("const double* uk = u + first + n + 1;");
+  w.line("for (int m = 0; m < count - n - 1; ++m) ui[m] -= a * uk[m];");
+  w.line("base[i] -= a * bk;");
+  w.line("L(k, i) = a;");
+  w.close();
+  w.line("// L's base entries, and the rank-1 update of the base block's lower triangle");
+  w.line("const Vector6 c = r * bk;");
+  w.line("for (int j = 0; j < 6; ++j) L(k, j) = c(j);");
+  w.line("S.col(0) -= c * bk(0);");
+  w.line("S.col(1) -= c * bk(1);");
+  w.line("S.col(2).tail<4>() -= c.tail<4>() * bk(2);");
+  w.line("S.col(3).tail<4>() -= c.tail<4>() * bk(3);");
+  w.line("S.col(4).tail<2>() -= c.tail<2>() * bk(4);");
+  w.line("S.col(5).tail<2>() -= c.tail<2>() * bk(5);");
+  w.close();
   {
-    std::map<std::pair<int, int>, std::string> current;  // (row, ancestor column) -> name
-    std::map<int, std::string> base_row;                 // joint row -> its base part
+    // the base block, as single-assignment locals
+    std::map<std::pair<int, int>, std::string> current;
     int next = 0;
     auto value = [&](int i, int j) {
       const auto it = current.find({i, j});
       if (it != current.end()) return it->second;
-      const std::string at = "(" + std::to_string(i) + ", " + std::to_string(j) + ")";
-      return (i < 6 && j < 6 ? "S" : "M") + at;  // the base block once every joint is done
+      return "S(" + std::to_string(i) + ", " + std::to_string(j) + ")";
     };
-    auto base_of = [&](int i) {
-      const auto it = base_row.find(i);
-      if (it != base_row.end()) return it->second;
-      return "M.col(" + std::to_string(i) + ").head<6>()";
-    };
-    leaves_first(parent, order, [&](int k, const std::vector<int>& anc) {
+    for (int k = 5; k >= 0; --k) {
+      const std::vector<int> anc = ancestors(parent, k);
       const std::string r = "r" + std::to_string(k);
       w.line("const double ", r, " = 1.0 / ", value(k, k), ";");
       w.line("d.mass_factor_inv_diagonal(", k, ") = ", r, ";");
-      if (k < 6) {  // a base DoF: its ancestors are the base DoFs before it
-        for (std::size_t n = 0; n < anc.size(); ++n) {
-          const int i = anc[n];
-          const std::string a = "l" + std::to_string(next++);
-          w.line("const double ", a, " = ", value(k, i), " * ", r, ";");
-          for (std::size_t m = n; m < anc.size(); ++m) {
-            const int j = anc[m];
-            const std::string t = "t" + std::to_string(next++);
-            w.line("const double ", t, " = ", value(i, j), " - ", a, " * ", value(k, j), ";");
-            current[{i, j}] = t;
-          }
-          w.line("L(", k, ", ", i, ") = ", a, ";");
-        }
-        return;
-      }
-      std::vector<int> joints;  // the joint ancestors, nearest first; the base DoFs follow
-      for (const int i : anc) {
-        if (i >= 6) joints.push_back(i);
-      }
-      const std::string bk = base_of(k);
-      for (std::size_t n = 0; n < joints.size(); ++n) {
-        const int i = joints[n];
+      for (std::size_t n = 0; n < anc.size(); ++n) {
+        const int i = anc[n];
         const std::string a = "l" + std::to_string(next++);
         w.line("const double ", a, " = ", value(k, i), " * ", r, ";");
-        for (std::size_t m = n; m < joints.size(); ++m) {
-          const int j = joints[m];
+        for (std::size_t m = n; m < anc.size(); ++m) {
+          const int j = anc[m];
           const std::string t = "t" + std::to_string(next++);
           w.line("const double ", t, " = ", value(i, j), " - ", a, " * ", value(k, j), ";");
           current[{i, j}] = t;
         }
-        const std::string b = "b" + std::to_string(next++);
-        w.line("const Vector6 ", b, " = ", base_of(i), " - ", a, " * ", bk, ";");
-        base_row[i] = b;
         w.line("L(", k, ", ", i, ") = ", a, ";");
       }
-      // L's base entries, and the rank-1 update of the base block's lower triangle
-      const std::string c = "c" + std::to_string(next++);
-      w.line("const Vector6 ", c, " = ", r, " * ", bk, ";");
-      for (int j = 0; j < 6; ++j) w.line("L(", k, ", ", j, ") = ", c, "(", j, ");");
-      for (int j = 0; j < 6; ++j) {
-        const int from = j & ~1;  // whole two-wide packets
-        w.line("S.col(", j, ").segment<", 6 - from, ">(", from, ") -= ", c, ".segment<", 6 - from,
-               ">(", from, ") * ", bk, "(", j, ");");
-      }
-    });
+    }
   }
   w.close();
   w.blank();

@@ -24,6 +24,8 @@ void emit_spatial_inertias(CodeWriter& w, const EmitContext& c) {
       "b.com_m[2]);");
   w.line("s.mass_kg = b.mass_kg;");
   w.line("s.first_moment_kgm = b.mass_kg * c;");
+  w.line(
+      "d.joint_axis_moment_m[k] = (d.body_position_m[k] - pB).cross(R.col(2));  // 0 for the base");
   w.line("const Matrix3 T = R * I;");
   w.line("s.rotational_kgm2.noalias() = T * R.transpose();");
   w.line(
@@ -33,13 +35,11 @@ void emit_spatial_inertias(CodeWriter& w, const EmitContext& c) {
   w.close();
 }
 
-// Motion subspaces S = [z; r x z] of every joint, world axes about the base origin.
+// Motion subspaces S = [z; r x z] of every joint, world axes about the base origin: z is the
+// last column of the body's rotation, r x z was stored by spatial_inertias.
 void emit_motion_axes(CodeWriter& w) {
-  w.line("std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis");
-  w.open("for (int k = 1; k < kNumBodies; ++k)");
-  w.line("Sw[k] = d.body_rotation[k].col(2);");
-  w.line("Sv[k] = (d.body_position_m[k] - d.body_position_m[0]).cross(Sw[k]);");
-  w.close();
+  w.line("const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes");
+  w.line("auto Sw = [&d](int k) { return d.body_rotation[k].col(2); };  // angular parts");
 }
 
 // The recursions below are loops over the constant topology: their bodies are the same for
@@ -67,11 +67,11 @@ void emit_mass_matrix(CodeWriter& w, const EmitContext& c) {
   w.open("for (int k = 1; k < kNumBodies; ++k)");
   w.line("// momentum of the subtree of joint k moved at unit rate, seen by every joint above it");
   w.line("const SpatialInertia& s = Ic[k];");
-  w.line("const Vector3 n = s.rotational_kgm2 * Sw[k] + s.first_moment_kgm.cross(Sv[k]);");
-  w.line("const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw[k]);");
+  w.line("const Vector3 n = s.rotational_kgm2 * Sw(k) + s.first_moment_kgm.cross(Sv[k]);");
+  w.line("const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw(k));");
   w.line("const int col = k + 5;");
   w.open("for (int a = k; a > 0; a = kBodies[a].parent)");
-  w.line("M(a + 5, col) = Sw[a].dot(n) + Sv[a].dot(f);");
+  w.line("M(a + 5, col) = Sw(a).dot(n) + Sv[a].dot(f);");
   w.line("M(col, a + 5) = M(a + 5, col);");
   w.close();
   w.line("M.block<3, 1>(0, col) = f;");
@@ -103,12 +103,12 @@ void emit_rnea(CodeWriter& w) {
   w.line("const int k = kTopologicalOrder[i];");
   w.line("const int p = kBodies[k].parent;");
   w.line("const double qd = d.nu(k + 5);");
-  w.line("Vw[k] = Vw[p] + Sw[k] * qd;");
+  w.line("Vw[k] = Vw[p] + Sw(k) * qd;");
   w.line("Vv[k] = Vv[p] + Sv[k] * qd;");
-  w.line("Aw[k] = Aw[p] + Vw[p].cross(Sw[k]) * qd;");
-  w.line("Av[k] = Av[p] + (Vw[p].cross(Sv[k]) + Vv[p].cross(Sw[k])) * qd;");
+  w.line("Aw[k] = Aw[p] + Vw[p].cross(Sw(k)) * qd;");
+  w.line("Av[k] = Av[p] + (Vw[p].cross(Sv[k]) + Vv[p].cross(Sw(k))) * qd;");
   w.open("if constexpr (kWithAcceleration)");
-  w.line("Aw[k] += Sw[k] * dnu(k + 5);");
+  w.line("Aw[k] += Sw(k) * dnu(k + 5);");
   w.line("Av[k] += Sv[k] * dnu(k + 5);");
   w.close();
   w.close();
@@ -124,7 +124,7 @@ void emit_rnea(CodeWriter& w) {
   w.open("for (int i = kNumBodies - 1; i > 0; --i)");
   w.line("const int k = kTopologicalOrder[i];");
   w.line("const int p = kBodies[k].parent;");
-  w.line("tau(k + 5) = Sw[k].dot(Fn[k]) + Sv[k].dot(Ff[k]);");
+  w.line("tau(k + 5) = Sw(k).dot(Fn[k]) + Sv[k].dot(Ff[k]);");
   w.line("Fn[p] += Fn[k];");
   w.line("Ff[p] += Ff[k];");
   w.close();
@@ -147,7 +147,7 @@ void emit_gravity(CodeWriter& w) {
   w.open("for (int i = kNumBodies - 1; i > 0; --i)");
   w.line("const int k = kTopologicalOrder[i];");
   w.line("const int p = kBodies[k].parent;");
-  w.line("d.gravity_forces(k + 5) = Sw[k].dot(h[k].cross(up)) + Sv[k].dot(m[k] * up);");
+  w.line("d.gravity_forces(k + 5) = Sw(k).dot(h[k].cross(up)) + Sv[k].dot(m[k] * up);");
   w.line("m[p] += m[k];");
   w.line("h[p] += h[k];");
   w.close();

@@ -247,6 +247,10 @@ std::string emit_data_header(const EmitContext& c) {
   w.line("std::array<Vector6, kNumFrames> frame_bias;  // dJ * nu");
   w.line("// spatial_inertias, mass_matrix");
   w.line("std::array<SpatialInertia, kNumBodies> body_inertia;");
+  w.line(
+      "// (p_body - p_base) x z_body: the linear part of each joint's unit motion about the base");
+  w.line("// origin (the angular part is the z column of body_rotation); by spatial_inertias");
+  w.line("std::array<Vector3, kNumBodies> joint_axis_moment_m;");
   w.line("std::array<SpatialInertia, kNumBodies> composite_inertia;  // of each subtree");
   w.line("MassMatrix mass_matrix;");
   w.line("// factorize_mass_matrix: M = L^T D L with the sparsity of the kinematic tree");

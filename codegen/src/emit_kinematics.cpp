@@ -155,7 +155,8 @@ void emit_data_constructor(CodeWriter& w) {
   w.line("for (auto& p : frame_position_m) p.setZero();");
   w.line("nu.setZero();");
   w.line("for (auto* group : {&body_angular_velocity_rad_s, &body_origin_velocity_m_s,");
-  w.line("                    &body_angular_bias_rad_s2, &body_origin_bias_m_s2}) {");
+  w.line("                    &body_angular_bias_rad_s2, &body_origin_bias_m_s2,");
+  w.line("                    &joint_axis_moment_m}) {");
   w.line("  for (auto& v : *group) v.setZero();");
   w.line("}");
   w.open("for (auto& J : frame_jacobian)");

@@ -38,6 +38,9 @@ struct Data {
   std::array<Vector6, kNumFrames> frame_bias;  // dJ * nu
   // spatial_inertias, mass_matrix
   std::array<SpatialInertia, kNumBodies> body_inertia;
+  // (p_body - p_base) x z_body: the linear part of each joint's unit motion about the base
+  // origin (the angular part is the z column of body_rotation); by spatial_inertias
+  std::array<Vector3, kNumBodies> joint_axis_moment_m;
   std::array<SpatialInertia, kNumBodies> composite_inertia;  // of each subtree
   MassMatrix mass_matrix;
   // factorize_mass_matrix: M = L^T D L with the sparsity of the kinematic tree

@@ -15,11 +15,8 @@ inline void add(SpatialInertia& to, const SpatialInertia& from) {
 
 template <bool kWithAcceleration>
 void rnea(const DofVector& dnu, const Data& d, DofVector& tau) {
-  std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis
-  for (int k = 1; k < kNumBodies; ++k) {
-    Sw[k] = d.body_rotation[k].col(2);
-    Sv[k] = (d.body_position_m[k] - d.body_position_m[0]).cross(Sw[k]);
-  }
+  const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes
+  auto Sw = [&d](int k) { return d.body_rotation[k].col(2); };  // angular parts
   std::array<Vector3, kNumBodies> Vw, Vv, Aw, Av, Fn, Ff;  // spatial [angular; linear]
   // base: spatial velocity about the (fixed) point at the base origin, and acceleration
   Vw[0] = d.body_angular_velocity_rad_s[0];
@@ -34,12 +31,12 @@ void rnea(const DofVector& dnu, const Data& d, DofVector& tau) {
     const int k = kTopologicalOrder[i];
     const int p = kBodies[k].parent;
     const double qd = d.nu(k + 5);
-    Vw[k] = Vw[p] + Sw[k] * qd;
+    Vw[k] = Vw[p] + Sw(k) * qd;
     Vv[k] = Vv[p] + Sv[k] * qd;
-    Aw[k] = Aw[p] + Vw[p].cross(Sw[k]) * qd;
-    Av[k] = Av[p] + (Vw[p].cross(Sv[k]) + Vv[p].cross(Sw[k])) * qd;
+    Aw[k] = Aw[p] + Vw[p].cross(Sw(k)) * qd;
+    Av[k] = Av[p] + (Vw[p].cross(Sv[k]) + Vv[p].cross(Sw(k))) * qd;
     if constexpr (kWithAcceleration) {
-      Aw[k] += Sw[k] * dnu(k + 5);
+      Aw[k] += Sw(k) * dnu(k + 5);
       Av[k] += Sv[k] * dnu(k + 5);
     }
   }
@@ -55,7 +52,7 @@ void rnea(const DofVector& dnu, const Data& d, DofVector& tau) {
   for (int i = kNumBodies - 1; i > 0; --i) {
     const int k = kTopologicalOrder[i];
     const int p = kBodies[k].parent;
-    tau(k + 5) = Sw[k].dot(Fn[k]) + Sv[k].dot(Ff[k]);
+    tau(k + 5) = Sw(k).dot(Fn[k]) + Sv[k].dot(Ff[k]);
     Fn[p] += Fn[k];
     Ff[p] += Ff[k];
   }
@@ -78,6 +75,7 @@ void spatial_inertias(Data& d) {
     const Vector3 c = (d.body_position_m[k] - pB) + R * Vector3(b.com_m[0], b.com_m[1], b.com_m[2]);
     s.mass_kg = b.mass_kg;
     s.first_moment_kgm = b.mass_kg * c;
+    d.joint_axis_moment_m[k] = (d.body_position_m[k] - pB).cross(R.col(2));  // 0 for the base
     const Matrix3 T = R * I;
     s.rotational_kgm2.noalias() = T * R.transpose();
     s.rotational_kgm2 += b.mass_kg * (c.squaredNorm() * Matrix3::Identity() - c * c.transpose());
@@ -92,11 +90,8 @@ void mass_matrix(Data& d) {
     add(Ic[kBodies[k].parent], Ic[k]);
   }
   MassMatrix& M = d.mass_matrix;
-  std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis
-  for (int k = 1; k < kNumBodies; ++k) {
-    Sw[k] = d.body_rotation[k].col(2);
-    Sv[k] = (d.body_position_m[k] - d.body_position_m[0]).cross(Sw[k]);
-  }
+  const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes
+  auto Sw = [&d](int k) { return d.body_rotation[k].col(2); };  // angular parts
   {
     // base block: [m 1, -h^; h^, I] in the order [linear; angular]
     const SpatialInertia& s = Ic[0];
@@ -109,11 +104,11 @@ void mass_matrix(Data& d) {
   for (int k = 1; k < kNumBodies; ++k) {
     // momentum of the subtree of joint k moved at unit rate, seen by every joint above it
     const SpatialInertia& s = Ic[k];
-    const Vector3 n = s.rotational_kgm2 * Sw[k] + s.first_moment_kgm.cross(Sv[k]);
-    const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw[k]);
+    const Vector3 n = s.rotational_kgm2 * Sw(k) + s.first_moment_kgm.cross(Sv[k]);
+    const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw(k));
     const int col = k + 5;
     for (int a = k; a > 0; a = kBodies[a].parent) {
-      M(a + 5, col) = Sw[a].dot(n) + Sv[a].dot(f);
+      M(a + 5, col) = Sw(a).dot(n) + Sv[a].dot(f);
       M(col, a + 5) = M(a + 5, col);
     }
     M.block<3, 1>(0, col) = f;
@@ -133,11 +128,8 @@ void inverse_dynamics(const DofVector& dnu, Data& d, DofVector& tau) {
 
 void gravity_forces(Data& d) {
   // g(q) = -(generalized force of gravity): subtree mass and first moment suffice
-  std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis
-  for (int k = 1; k < kNumBodies; ++k) {
-    Sw[k] = d.body_rotation[k].col(2);
-    Sv[k] = (d.body_position_m[k] - d.body_position_m[0]).cross(Sw[k]);
-  }
+  const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes
+  auto Sw = [&d](int k) { return d.body_rotation[k].col(2); };  // angular parts
   std::array<double, kNumBodies> m;
   std::array<Vector3, kNumBodies> h;
   for (int k = 0; k < kNumBodies; ++k) {
@@ -148,7 +140,7 @@ void gravity_forces(Data& d) {
   for (int i = kNumBodies - 1; i > 0; --i) {
     const int k = kTopologicalOrder[i];
     const int p = kBodies[k].parent;
-    d.gravity_forces(k + 5) = Sw[k].dot(h[k].cross(up)) + Sv[k].dot(m[k] * up);
+    d.gravity_forces(k + 5) = Sw(k).dot(h[k].cross(up)) + Sv[k].dot(m[k] * up);
     m[p] += m[k];
     h[p] += h[k];
   }

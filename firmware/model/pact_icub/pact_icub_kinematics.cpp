@@ -15,7 +15,8 @@ Data::Data() {
   for (auto& p : frame_position_m) p.setZero();
   nu.setZero();
   for (auto* group : {&body_angular_velocity_rad_s, &body_origin_velocity_m_s,
-                      &body_angular_bias_rad_s2, &body_origin_bias_m_s2}) {
+                      &body_angular_bias_rad_s2, &body_origin_bias_m_s2,
+                      &joint_axis_moment_m}) {
     for (auto& v : *group) v.setZero();
   }
   for (auto& J : frame_jacobian) {

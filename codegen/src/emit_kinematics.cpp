@@ -100,32 +100,41 @@ void emit_forward_velocities(CodeWriter& w) {
   w.close();
 }
 
+// A loop over a constant table of each frame's joints: written out, the columns were 7.5 KB of
+// code for 70 ns of work.
 void emit_frame_jacobians(CodeWriter& w, const EmitContext& c) {
   const auto& t = c.tree;
-  w.open("void frame_jacobians(Data& d)");
-  for (std::size_t f = 0; f < t.frames.size(); ++f) {
-    const Frame& fr = t.frames[f];
-    w.open("");
-    w.line("// ", fr.name, "; the base columns' constant entries are set in Data()");
-    w.line("FrameJacobian& J = d.frame_jacobian[", f, "];");
-    w.line("const Vector3& pf = d.frame_position_m[", f, "];");
-    w.line("const Vector3 rb = pf - d.body_position_m[0];");
-    w.line("J(0, 4) = rb.z();");
-    w.line("J(0, 5) = -rb.y();");
-    w.line("J(1, 3) = -rb.z();");
-    w.line("J(1, 5) = rb.x();");
-    w.line("J(2, 3) = rb.y();");
-    w.line("J(2, 4) = -rb.x();");
-    for (int k : c.joint_chain(fr.body)) {
-      const int col = EmitContext::dof_of(k);
-      w.open("");
-      w.line("const Vector3 z = d.body_rotation[", k, "].col(2);");
-      w.line("J.block<3, 1>(0, ", col, ") = z.cross(pf - d.body_position_m[", k, "]);");
-      w.line("J.block<3, 1>(3, ", col, ") = z;");
-      w.close();
-    }
-    w.close();
+  std::string first = "constexpr int kChainFirst[] = {0", chain;
+  int n = 0;
+  for (const Frame& fr : t.frames) {
+    for (const int k : c.joint_chain(fr.body)) chain += (n++ ? ", " : "") + std::to_string(k);
+    first += ", " + std::to_string(n);
   }
+  w.open_namespace("");
+  w.line("// The bodies whose joints move frame f: kChain[kChainFirst[f] ... kChainFirst[f + 1]).");
+  w.line(first, "};");
+  w.line("constexpr int kChain[] = {", n ? chain : "0", "};");
+  w.line("}  // namespace");
+  w.blank();
+  w.open("void frame_jacobians(Data& d)");
+  w.open("for (int f = 0; f < kNumFrames; ++f)");
+  w.line("// the base columns' constant entries are set in Data()");
+  w.line("FrameJacobian& J = d.frame_jacobian[f];");
+  w.line("const Vector3& pf = d.frame_position_m[f];");
+  w.line("const Vector3 rb = pf - d.body_position_m[0];");
+  w.line("J(0, 4) = rb.z();");
+  w.line("J(0, 5) = -rb.y();");
+  w.line("J(1, 3) = -rb.z();");
+  w.line("J(1, 5) = rb.x();");
+  w.line("J(2, 3) = rb.y();");
+  w.line("J(2, 4) = -rb.x();");
+  w.open("for (int n = kChainFirst[f]; n < kChainFirst[f + 1]; ++n)");
+  w.line("const int k = kChain[n];");
+  w.line("const Vector3 z = d.body_rotation[k].col(2);");
+  w.line("J.block<3, 1>(0, k + 5) = z.cross(pf - d.body_position_m[k]);");
+  w.line("J.block<3, 1>(3, k + 5) = z;");
+  w.close();
+  w.close();
   w.close();
 }
 

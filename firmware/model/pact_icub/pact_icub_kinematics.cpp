@@ -953,11 +953,17 @@ void forward_velocities(const DofVector& nu, Data& d) {
   }
 }
 
+namespace {
+// The bodies whose joints move frame f: kChain[kChainFirst[f] ... kChainFirst[f + 1]).
+constexpr int kChainFirst[] = {0, 0, 3, 9, 15, 18, 21, 28, 35};
+constexpr int kChain[] = {3, 2, 1, 17, 16, 15, 14, 13, 12, 23, 22, 21, 20, 19, 18, 14, 13, 12, 20, 19, 18, 7, 6, 5, 4, 3, 2, 1, 11, 10, 9, 8, 3, 2, 1};
+}  // namespace
+
 void frame_jacobians(Data& d) {
-  {
-    // root_link; the base columns' constant entries are set in Data()
-    FrameJacobian& J = d.frame_jacobian[0];
-    const Vector3& pf = d.frame_position_m[0];
+  for (int f = 0; f < kNumFrames; ++f) {
+    // the base columns' constant entries are set in Data()
+    FrameJacobian& J = d.frame_jacobian[f];
+    const Vector3& pf = d.frame_position_m[f];
     const Vector3 rb = pf - d.body_position_m[0];
     J(0, 4) = rb.z();
     J(0, 5) = -rb.y();
@@ -965,264 +971,11 @@ void frame_jacobians(Data& d) {
     J(1, 5) = rb.x();
     J(2, 3) = rb.y();
     J(2, 4) = -rb.x();
-  }
-  {
-    // imu_frame; the base columns' constant entries are set in Data()
-    FrameJacobian& J = d.frame_jacobian[1];
-    const Vector3& pf = d.frame_position_m[1];
-    const Vector3 rb = pf - d.body_position_m[0];
-    J(0, 4) = rb.z();
-    J(0, 5) = -rb.y();
-    J(1, 3) = -rb.z();
-    J(1, 5) = rb.x();
-    J(2, 3) = rb.y();
-    J(2, 4) = -rb.x();
-    {
-      const Vector3 z = d.body_rotation[3].col(2);
-      J.block<3, 1>(0, 8) = z.cross(pf - d.body_position_m[3]);
-      J.block<3, 1>(3, 8) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[2].col(2);
-      J.block<3, 1>(0, 7) = z.cross(pf - d.body_position_m[2]);
-      J.block<3, 1>(3, 7) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[1].col(2);
-      J.block<3, 1>(0, 6) = z.cross(pf - d.body_position_m[1]);
-      J.block<3, 1>(3, 6) = z;
-    }
-  }
-  {
-    // l_sole; the base columns' constant entries are set in Data()
-    FrameJacobian& J = d.frame_jacobian[2];
-    const Vector3& pf = d.frame_position_m[2];
-    const Vector3 rb = pf - d.body_position_m[0];
-    J(0, 4) = rb.z();
-    J(0, 5) = -rb.y();
-    J(1, 3) = -rb.z();
-    J(1, 5) = rb.x();
-    J(2, 3) = rb.y();
-    J(2, 4) = -rb.x();
-    {
-      const Vector3 z = d.body_rotation[17].col(2);
-      J.block<3, 1>(0, 22) = z.cross(pf - d.body_position_m[17]);
-      J.block<3, 1>(3, 22) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[16].col(2);
-      J.block<3, 1>(0, 21) = z.cross(pf - d.body_position_m[16]);
-      J.block<3, 1>(3, 21) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[15].col(2);
-      J.block<3, 1>(0, 20) = z.cross(pf - d.body_position_m[15]);
-      J.block<3, 1>(3, 20) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[14].col(2);
-      J.block<3, 1>(0, 19) = z.cross(pf - d.body_position_m[14]);
-      J.block<3, 1>(3, 19) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[13].col(2);
-      J.block<3, 1>(0, 18) = z.cross(pf - d.body_position_m[13]);
-      J.block<3, 1>(3, 18) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[12].col(2);
-      J.block<3, 1>(0, 17) = z.cross(pf - d.body_position_m[12]);
-      J.block<3, 1>(3, 17) = z;
-    }
-  }
-  {
-    // r_sole; the base columns' constant entries are set in Data()
-    FrameJacobian& J = d.frame_jacobian[3];
-    const Vector3& pf = d.frame_position_m[3];
-    const Vector3 rb = pf - d.body_position_m[0];
-    J(0, 4) = rb.z();
-    J(0, 5) = -rb.y();
-    J(1, 3) = -rb.z();
-    J(1, 5) = rb.x();
-    J(2, 3) = rb.y();
-    J(2, 4) = -rb.x();
-    {
-      const Vector3 z = d.body_rotation[23].col(2);
-      J.block<3, 1>(0, 28) = z.cross(pf - d.body_position_m[23]);
-      J.block<3, 1>(3, 28) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[22].col(2);
-      J.block<3, 1>(0, 27) = z.cross(pf - d.body_position_m[22]);
-      J.block<3, 1>(3, 27) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[21].col(2);
-      J.block<3, 1>(0, 26) = z.cross(pf - d.body_position_m[21]);
-      J.block<3, 1>(3, 26) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[20].col(2);
-      J.block<3, 1>(0, 25) = z.cross(pf - d.body_position_m[20]);
-      J.block<3, 1>(3, 25) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[19].col(2);
-      J.block<3, 1>(0, 24) = z.cross(pf - d.body_position_m[19]);
-      J.block<3, 1>(3, 24) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[18].col(2);
-      J.block<3, 1>(0, 23) = z.cross(pf - d.body_position_m[18]);
-      J.block<3, 1>(3, 23) = z;
-    }
-  }
-  {
-    // l_upper_leg_contact; the base columns' constant entries are set in Data()
-    FrameJacobian& J = d.frame_jacobian[4];
-    const Vector3& pf = d.frame_position_m[4];
-    const Vector3 rb = pf - d.body_position_m[0];
-    J(0, 4) = rb.z();
-    J(0, 5) = -rb.y();
-    J(1, 3) = -rb.z();
-    J(1, 5) = rb.x();
-    J(2, 3) = rb.y();
-    J(2, 4) = -rb.x();
-    {
-      const Vector3 z = d.body_rotation[14].col(2);
-      J.block<3, 1>(0, 19) = z.cross(pf - d.body_position_m[14]);
-      J.block<3, 1>(3, 19) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[13].col(2);
-      J.block<3, 1>(0, 18) = z.cross(pf - d.body_position_m[13]);
-      J.block<3, 1>(3, 18) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[12].col(2);
-      J.block<3, 1>(0, 17) = z.cross(pf - d.body_position_m[12]);
-      J.block<3, 1>(3, 17) = z;
-    }
-  }
-  {
-    // r_upper_leg_contact; the base columns' constant entries are set in Data()
-    FrameJacobian& J = d.frame_jacobian[5];
-    const Vector3& pf = d.frame_position_m[5];
-    const Vector3 rb = pf - d.body_position_m[0];
-    J(0, 4) = rb.z();
-    J(0, 5) = -rb.y();
-    J(1, 3) = -rb.z();
-    J(1, 5) = rb.x();
-    J(2, 3) = rb.y();
-    J(2, 4) = -rb.x();
-    {
-      const Vector3 z = d.body_rotation[20].col(2);
-      J.block<3, 1>(0, 25) = z.cross(pf - d.body_position_m[20]);
-      J.block<3, 1>(3, 25) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[19].col(2);
-      J.block<3, 1>(0, 24) = z.cross(pf - d.body_position_m[19]);
-      J.block<3, 1>(3, 24) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[18].col(2);
-      J.block<3, 1>(0, 23) = z.cross(pf - d.body_position_m[18]);
-      J.block<3, 1>(3, 23) = z;
-    }
-  }
-  {
-    // l_hand_contact; the base columns' constant entries are set in Data()
-    FrameJacobian& J = d.frame_jacobian[6];
-    const Vector3& pf = d.frame_position_m[6];
-    const Vector3 rb = pf - d.body_position_m[0];
-    J(0, 4) = rb.z();
-    J(0, 5) = -rb.y();
-    J(1, 3) = -rb.z();
-    J(1, 5) = rb.x();
-    J(2, 3) = rb.y();
-    J(2, 4) = -rb.x();
-    {
-      const Vector3 z = d.body_rotation[7].col(2);
-      J.block<3, 1>(0, 12) = z.cross(pf - d.body_position_m[7]);
-      J.block<3, 1>(3, 12) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[6].col(2);
-      J.block<3, 1>(0, 11) = z.cross(pf - d.body_position_m[6]);
-      J.block<3, 1>(3, 11) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[5].col(2);
-      J.block<3, 1>(0, 10) = z.cross(pf - d.body_position_m[5]);
-      J.block<3, 1>(3, 10) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[4].col(2);
-      J.block<3, 1>(0, 9) = z.cross(pf - d.body_position_m[4]);
-      J.block<3, 1>(3, 9) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[3].col(2);
-      J.block<3, 1>(0, 8) = z.cross(pf - d.body_position_m[3]);
-      J.block<3, 1>(3, 8) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[2].col(2);
-      J.block<3, 1>(0, 7) = z.cross(pf - d.body_position_m[2]);
-      J.block<3, 1>(3, 7) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[1].col(2);
-      J.block<3, 1>(0, 6) = z.cross(pf - d.body_position_m[1]);
-      J.block<3, 1>(3, 6) = z;
-    }
-  }
-  {
-    // r_hand_contact; the base columns' constant entries are set in Data()
-    FrameJacobian& J = d.frame_jacobian[7];
-    const Vector3& pf = d.frame_position_m[7];
-    const Vector3 rb = pf - d.body_position_m[0];
-    J(0, 4) = rb.z();
-    J(0, 5) = -rb.y();
-    J(1, 3) = -rb.z();
-    J(1, 5) = rb.x();
-    J(2, 3) = rb.y();
-    J(2, 4) = -rb.x();
-    {
-      const Vector3 z = d.body_rotation[11].col(2);
-      J.block<3, 1>(0, 16) = z.cross(pf - d.body_position_m[11]);
-      J.block<3, 1>(3, 16) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[10].col(2);
-      J.block<3, 1>(0, 15) = z.cross(pf - d.body_position_m[10]);
-      J.block<3, 1>(3, 15) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[9].col(2);
-      J.block<3, 1>(0, 14) = z.cross(pf - d.body_position_m[9]);
-      J.block<3, 1>(3, 14) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[8].col(2);
-      J.block<3, 1>(0, 13) = z.cross(pf - d.body_position_m[8]);
-      J.block<3, 1>(3, 13) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[3].col(2);
-      J.block<3, 1>(0, 8) = z.cross(pf - d.body_position_m[3]);
-      J.block<3, 1>(3, 8) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[2].col(2);
-      J.block<3, 1>(0, 7) = z.cross(pf - d.body_position_m[2]);
-      J.block<3, 1>(3, 7) = z;
-    }
-    {
-      const Vector3 z = d.body_rotation[1].col(2);
-      J.block<3, 1>(0, 6) = z.cross(pf - d.body_position_m[1]);
-      J.block<3, 1>(3, 6) = z;
+    for (int n = kChainFirst[f]; n < kChainFirst[f + 1]; ++n) {
+      const int k = kChain[n];
+      const Vector3 z = d.body_rotation[k].col(2);
+      J.block<3, 1>(0, k + 5) = z.cross(pf - d.body_position_m[k]);
+      J.block<3, 1>(3, k + 5) = z;
     }
   }
 }

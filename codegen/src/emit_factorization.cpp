@@ -1,6 +1,7 @@
 // M = L^T D L exploiting the branch-induced sparsity of the tree (Featherstone, RBDA 6.3):
 // L(k, i) is non-zero only where DoF i is an ancestor of DoF k, so the factorization and the
-// solves are unrolled over exactly those pairs.
+// solves visit exactly those pairs: the factorization as a loop over packed ancestor rows, the
+// solves unrolled.
 
 #include <algorithm>
 #include <map>

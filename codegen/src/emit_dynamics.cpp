@@ -7,68 +7,39 @@
 namespace pact::codegen {
 namespace {
 
-std::string at(const std::string& m, int r, int k) {
-  return m + "(" + std::to_string(r) + ", " + std::to_string(k) + ")";
-}
-
 void emit_spatial_inertias(CodeWriter& w, const EmitContext& c) {
-  const auto& t = c.tree;
+  (void)c;
   w.open("void spatial_inertias(Data& d)");
   w.line("const Vector3& pB = d.body_position_m[0];");
-  for (std::size_t k = 0; k < t.bodies.size(); ++k) {
-    const Body& b = t.bodies[k];
-    const Eigen::Matrix3d& I = b.inertia_kgm2;
-    w.open("");
-    w.line("// body ", k, ": ", b.link, ", ", literal(b.mass_kg), " kg");
-    w.line("const Matrix3& R = d.body_rotation[", k, "];");
-    w.line("SpatialInertia& s = d.body_inertia[", k, "];");
-    w.line("s.mass_kg = ", literal(b.mass_kg), ";");
-    w.line("Vector3 c;  // CoM relative to the base origin, world axes");
-    for (int r = 0; r < 3; ++r) {
-      std::vector<std::pair<double, std::string>> terms;
-      if (k > 0)
-        terms.emplace_back(1.0, "(d.body_position_m[" + std::to_string(k) + "](" +
-                                    std::to_string(r) + ") - pB(" + std::to_string(r) + "))");
-      for (int i = 0; i < 3; ++i) terms.emplace_back(b.com_m(i), at("R", r, i));
-      w.line("c(", r, ") = ", linear_combination(terms), ";");
-    }
-    w.line("s.first_moment_kgm = s.mass_kg * c;");
-    // T = R * I (I constant), then W = T * R^T, symmetric.
-    for (int r = 0; r < 3; ++r) {
-      for (int k2 = 0; k2 < 3; ++k2) {
-        std::vector<std::pair<double, std::string>> terms;
-        for (int i = 0; i < 3; ++i) terms.emplace_back(I(i, k2), at("R", r, i));
-        w.line("const double t", r, k2, " = ", linear_combination(terms), ";");
-      }
-    }
-    w.line("const double cc = c.squaredNorm();");
-    for (int r = 0; r < 3; ++r) {
-      for (int k2 = r; k2 < 3; ++k2) {
-        std::string rot;
-        for (int i = 0; i < 3; ++i) {
-          rot += (i ? " + " : "") + std::string("t") + std::to_string(r) + std::to_string(i) +
-                 " * " + at("R", k2, i);
-        }
-        const std::string parallel = std::string("s.mass_kg * (") + (r == k2 ? "cc - " : "-") +
-                                     "c(" + std::to_string(r) + ") * c(" + std::to_string(k2) +
-                                     "))";
-        w.line("s.rotational_kgm2(", r, ", ", k2, ") = ", rot, " + ", parallel, ";");
-        if (r != k2)
-          w.line("s.rotational_kgm2(", k2, ", ", r, ") = s.rotational_kgm2(", r, ", ", k2, ");");
-      }
-    }
-    w.close();
-  }
+  w.open("for (int k = 0; k < kNumBodies; ++k)");
+  w.line("const BodyTable& b = kBodies[k];");
+  w.line("const Matrix3& R = d.body_rotation[k];");
+  w.line("SpatialInertia& s = d.body_inertia[k];");
+  w.line("const double* i = b.inertia_kgm2;");
+  w.line("Matrix3 I;");
+  w.line("I << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];");
+  w.line("// CoM relative to the base origin, world axes");
+  w.line(
+      "const Vector3 c = (d.body_position_m[k] - pB) + R * Vector3(b.com_m[0], b.com_m[1], "
+      "b.com_m[2]);");
+  w.line("s.mass_kg = b.mass_kg;");
+  w.line("s.first_moment_kgm = b.mass_kg * c;");
+  w.line(
+      "d.joint_axis_moment_m[k] = (d.body_position_m[k] - pB).cross(R.col(2));  // 0 for the base");
+  w.line("const Matrix3 T = R * I;");
+  w.line("s.rotational_kgm2.noalias() = T * R.transpose();");
+  w.line(
+      "s.rotational_kgm2 += b.mass_kg * (c.squaredNorm() * Matrix3::Identity() - c * "
+      "c.transpose());");
+  w.close();
   w.close();
 }
 
-// Motion subspaces S = [z; r x z] of every joint, world axes about the base origin.
+// Motion subspaces S = [z; r x z] of every joint, world axes about the base origin: z is the
+// last column of the body's rotation, r x z was stored by spatial_inertias.
 void emit_motion_axes(CodeWriter& w) {
-  w.line("std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis");
-  w.open("for (int k = 1; k < kNumBodies; ++k)");
-  w.line("Sw[k] = d.body_rotation[k].col(2);");
-  w.line("Sv[k] = (d.body_position_m[k] - d.body_position_m[0]).cross(Sw[k]);");
-  w.close();
+  w.line("const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes");
+  w.line("auto Sw = [&d](int k) { return d.body_rotation[k].col(2); };  // angular parts");
 }
 
 // The recursions below are loops over the constant topology: their bodies are the same for
@@ -96,11 +67,11 @@ void emit_mass_matrix(CodeWriter& w, const EmitContext& c) {
   w.open("for (int k = 1; k < kNumBodies; ++k)");
   w.line("// momentum of the subtree of joint k moved at unit rate, seen by every joint above it");
   w.line("const SpatialInertia& s = Ic[k];");
-  w.line("const Vector3 n = s.rotational_kgm2 * Sw[k] + s.first_moment_kgm.cross(Sv[k]);");
-  w.line("const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw[k]);");
+  w.line("const Vector3 n = s.rotational_kgm2 * Sw(k) + s.first_moment_kgm.cross(Sv[k]);");
+  w.line("const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw(k));");
   w.line("const int col = k + 5;");
   w.open("for (int a = k; a > 0; a = kBodies[a].parent)");
-  w.line("M(a + 5, col) = Sw[a].dot(n) + Sv[a].dot(f);");
+  w.line("M(a + 5, col) = Sw(a).dot(n) + Sv[a].dot(f);");
   w.line("M(col, a + 5) = M(a + 5, col);");
   w.close();
   w.line("M.block<3, 1>(0, col) = f;");
@@ -132,12 +103,12 @@ void emit_rnea(CodeWriter& w) {
   w.line("const int k = kTopologicalOrder[i];");
   w.line("const int p = kBodies[k].parent;");
   w.line("const double qd = d.nu(k + 5);");
-  w.line("Vw[k] = Vw[p] + Sw[k] * qd;");
+  w.line("Vw[k] = Vw[p] + Sw(k) * qd;");
   w.line("Vv[k] = Vv[p] + Sv[k] * qd;");
-  w.line("Aw[k] = Aw[p] + Vw[p].cross(Sw[k]) * qd;");
-  w.line("Av[k] = Av[p] + (Vw[p].cross(Sv[k]) + Vv[p].cross(Sw[k])) * qd;");
+  w.line("Aw[k] = Aw[p] + Vw[p].cross(Sw(k)) * qd;");
+  w.line("Av[k] = Av[p] + (Vw[p].cross(Sv[k]) + Vv[p].cross(Sw(k))) * qd;");
   w.open("if constexpr (kWithAcceleration)");
-  w.line("Aw[k] += Sw[k] * dnu(k + 5);");
+  w.line("Aw[k] += Sw(k) * dnu(k + 5);");
   w.line("Av[k] += Sv[k] * dnu(k + 5);");
   w.close();
   w.close();
@@ -153,7 +124,7 @@ void emit_rnea(CodeWriter& w) {
   w.open("for (int i = kNumBodies - 1; i > 0; --i)");
   w.line("const int k = kTopologicalOrder[i];");
   w.line("const int p = kBodies[k].parent;");
-  w.line("tau(k + 5) = Sw[k].dot(Fn[k]) + Sv[k].dot(Ff[k]);");
+  w.line("tau(k + 5) = Sw(k).dot(Fn[k]) + Sv[k].dot(Ff[k]);");
   w.line("Fn[p] += Fn[k];");
   w.line("Ff[p] += Ff[k];");
   w.close();
@@ -176,7 +147,7 @@ void emit_gravity(CodeWriter& w) {
   w.open("for (int i = kNumBodies - 1; i > 0; --i)");
   w.line("const int k = kTopologicalOrder[i];");
   w.line("const int p = kBodies[k].parent;");
-  w.line("d.gravity_forces(k + 5) = Sw[k].dot(h[k].cross(up)) + Sv[k].dot(m[k] * up);");
+  w.line("d.gravity_forces(k + 5) = Sw(k).dot(h[k].cross(up)) + Sv[k].dot(m[k] * up);");
   w.line("m[p] += m[k];");
   w.line("h[p] += h[k];");
   w.close();

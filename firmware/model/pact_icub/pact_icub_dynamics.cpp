@@ -15,11 +15,8 @@ inline void add(SpatialInertia& to, const SpatialInertia& from) {
 
 template <bool kWithAcceleration>
 void rnea(const DofVector& dnu, const Data& d, DofVector& tau) {
-  std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis
-  for (int k = 1; k < kNumBodies; ++k) {
-    Sw[k] = d.body_rotation[k].col(2);
-    Sv[k] = (d.body_position_m[k] - d.body_position_m[0]).cross(Sw[k]);
-  }
+  const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes
+  auto Sw = [&d](int k) { return d.body_rotation[k].col(2); };  // angular parts
   std::array<Vector3, kNumBodies> Vw, Vv, Aw, Av, Fn, Ff;  // spatial [angular; linear]
   // base: spatial velocity about the (fixed) point at the base origin, and acceleration
   Vw[0] = d.body_angular_velocity_rad_s[0];
@@ -34,12 +31,12 @@ void rnea(const DofVector& dnu, const Data& d, DofVector& tau) {
     const int k = kTopologicalOrder[i];
     const int p = kBodies[k].parent;
     const double qd = d.nu(k + 5);
-    Vw[k] = Vw[p] + Sw[k] * qd;
+    Vw[k] = Vw[p] + Sw(k) * qd;
     Vv[k] = Vv[p] + Sv[k] * qd;
-    Aw[k] = Aw[p] + Vw[p].cross(Sw[k]) * qd;
-    Av[k] = Av[p] + (Vw[p].cross(Sv[k]) + Vv[p].cross(Sw[k])) * qd;
+    Aw[k] = Aw[p] + Vw[p].cross(Sw(k)) * qd;
+    Av[k] = Av[p] + (Vw[p].cross(Sv[k]) + Vv[p].cross(Sw(k))) * qd;
     if constexpr (kWithAcceleration) {
-      Aw[k] += Sw[k] * dnu(k + 5);
+      Aw[k] += Sw(k) * dnu(k + 5);
       Av[k] += Sv[k] * dnu(k + 5);
     }
   }
@@ -55,7 +52,7 @@ void rnea(const DofVector& dnu, const Data& d, DofVector& tau) {
   for (int i = kNumBodies - 1; i > 0; --i) {
     const int k = kTopologicalOrder[i];
     const int p = kBodies[k].parent;
-    tau(k + 5) = Sw[k].dot(Fn[k]) + Sv[k].dot(Ff[k]);
+    tau(k + 5) = Sw(k).dot(Fn[k]) + Sv[k].dot(Ff[k]);
     Fn[p] += Fn[k];
     Ff[p] += Ff[k];
   }
@@ -67,725 +64,21 @@ void rnea(const DofVector& dnu, const Data& d, DofVector& tau) {
 
 void spatial_inertias(Data& d) {
   const Vector3& pB = d.body_position_m[0];
-  {
-    // body 0: root_link, 5.091 kg
-    const Matrix3& R = d.body_rotation[0];
-    SpatialInertia& s = d.body_inertia[0];
-    s.mass_kg = 5.091;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = -0.024999999999999998 * R(0, 0) - 0.044 * R(0, 2);
-    c(1) = -0.024999999999999998 * R(1, 0) - 0.044 * R(1, 2);
-    c(2) = -0.024999999999999998 * R(2, 0) - 0.044 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.012558 * R(0, 0) - 8.673617379884035e-19 * R(0, 2);
-    const double t01 = 0.007678900000000001 * R(0, 1);
-    const double t02 = -8.673617379884035e-19 * R(0, 0) + 0.011752 * R(0, 2);
-    const double t10 = 0.012558 * R(1, 0) - 8.673617379884035e-19 * R(1, 2);
-    const double t11 = 0.007678900000000001 * R(1, 1);
-    const double t12 = -8.673617379884035e-19 * R(1, 0) + 0.011752 * R(1, 2);
-    const double t20 = 0.012558 * R(2, 0) - 8.673617379884035e-19 * R(2, 2);
-    const double t21 = 0.007678900000000001 * R(2, 1);
-    const double t22 = -8.673617379884035e-19 * R(2, 0) + 0.011752 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 1: torso_1, 0.671 kg
-    const Matrix3& R = d.body_rotation[1];
-    SpatialInertia& s = d.body_inertia[1];
-    s.mass_kg = 0.671;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[1](0) - pB(0)) - 0.028999999999999998 * R(0, 1);
-    c(1) = (d.body_position_m[1](1) - pB(1)) - 0.028999999999999998 * R(1, 1);
-    c(2) = (d.body_position_m[1](2) - pB(2)) - 0.028999999999999998 * R(2, 1);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.0003061400000000001 * R(0, 0);
-    const double t01 = 0.00030614 * R(0, 1);
-    const double t02 = 0.00020969000000000012 * R(0, 2);
-    const double t10 = 0.0003061400000000001 * R(1, 0);
-    const double t11 = 0.00030614 * R(1, 1);
-    const double t12 = 0.00020969000000000012 * R(1, 2);
-    const double t20 = 0.0003061400000000001 * R(2, 0);
-    const double t21 = 0.00030614 * R(2, 1);
-    const double t22 = 0.00020969000000000012 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 2: torso_2, 0.426 kg
-    const Matrix3& R = d.body_rotation[2];
-    SpatialInertia& s = d.body_inertia[2];
-    s.mass_kg = 0.426;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[2](0) - pB(0)) + 0.036 * R(0, 0);
-    c(1) = (d.body_position_m[2](1) - pB(1)) + 0.036 * R(1, 0);
-    c(2) = (d.body_position_m[2](2) - pB(2)) + 0.036 * R(2, 0);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.00019436 * R(0, 0);
-    const double t01 = 0.00019435999999999998 * R(0, 1);
-    const double t02 = 0.00013312000000000003 * R(0, 2);
-    const double t10 = 0.00019436 * R(1, 0);
-    const double t11 = 0.00019435999999999998 * R(1, 1);
-    const double t12 = 0.00013312000000000003 * R(1, 2);
-    const double t20 = 0.00019436 * R(2, 0);
-    const double t21 = 0.00019435999999999998 * R(2, 1);
-    const double t22 = 0.00013312000000000003 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 3: chest, 9.448 kg
-    const Matrix3& R = d.body_rotation[3];
-    SpatialInertia& s = d.body_inertia[3];
-    s.mass_kg = 9.448;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[3](0) - pB(0)) - 0.038186706181202366 * R(0, 0) - 0.10903799745977982 * R(0, 2);
-    c(1) = (d.body_position_m[3](1) - pB(1)) - 0.038186706181202366 * R(1, 0) - 0.10903799745977982 * R(1, 2);
-    c(2) = (d.body_position_m[3](2) - pB(2)) - 0.038186706181202366 * R(2, 0) - 0.10903799745977982 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.08917415335891203 * R(0, 0) + 0.012555625027519047 * R(0, 2);
-    const double t01 = 0.08897006600920837 * R(0, 1);
-    const double t02 = 0.012555625027519047 * R(0, 0) + 0.027761212650296376 * R(0, 2);
-    const double t10 = 0.08917415335891203 * R(1, 0) + 0.012555625027519047 * R(1, 2);
-    const double t11 = 0.08897006600920837 * R(1, 1);
-    const double t12 = 0.012555625027519047 * R(1, 0) + 0.027761212650296376 * R(1, 2);
-    const double t20 = 0.08917415335891203 * R(2, 0) + 0.012555625027519047 * R(2, 2);
-    const double t21 = 0.08897006600920837 * R(2, 1);
-    const double t22 = 0.012555625027519047 * R(2, 0) + 0.027761212650296376 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 4: l_shoulder_1, 0.115 kg
-    const Matrix3& R = d.body_rotation[4];
-    SpatialInertia& s = d.body_inertia[4];
-    s.mass_kg = 0.115;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[4](0) - pB(0)) - 0.006 * R(0, 0) + 0.002 * R(0, 2);
-    c(1) = (d.body_position_m[4](1) - pB(1)) - 0.006 * R(1, 0) + 0.002 * R(1, 2);
-    c(2) = (d.body_position_m[4](2) - pB(2)) - 0.006 * R(2, 0) + 0.002 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 1.84e-05 * R(0, 0);
-    const double t01 = 1.84e-05 * R(0, 1);
-    const double t02 = 1.84e-05 * R(0, 2);
-    const double t10 = 1.84e-05 * R(1, 0);
-    const double t11 = 1.84e-05 * R(1, 1);
-    const double t12 = 1.84e-05 * R(1, 2);
-    const double t20 = 1.84e-05 * R(2, 0);
-    const double t21 = 1.84e-05 * R(2, 1);
-    const double t22 = 1.84e-05 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 5: l_shoulder_2, 0.238 kg
-    const Matrix3& R = d.body_rotation[5];
-    SpatialInertia& s = d.body_inertia[5];
-    s.mass_kg = 0.238;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[5](0) - pB(0)) + 0.016 * R(0, 0) + 0.004 * R(0, 1) - 0.012 * R(0, 2);
-    c(1) = (d.body_position_m[5](1) - pB(1)) + 0.016 * R(1, 0) + 0.004 * R(1, 1) - 0.012 * R(1, 2);
-    c(2) = (d.body_position_m[5](2) - pB(2)) + 0.016 * R(2, 0) + 0.004 * R(2, 1) - 0.012 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 5.95e-05 * R(0, 0);
-    const double t01 = 5.9499999999999996e-05 * R(0, 1);
-    const double t02 = 5.950000000000001e-05 * R(0, 2);
-    const double t10 = 5.95e-05 * R(1, 0);
-    const double t11 = 5.9499999999999996e-05 * R(1, 1);
-    const double t12 = 5.950000000000001e-05 * R(1, 2);
-    const double t20 = 5.95e-05 * R(2, 0);
-    const double t21 = 5.9499999999999996e-05 * R(2, 1);
-    const double t22 = 5.950000000000001e-05 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 6: l_upper_arm, 1.105 kg
-    const Matrix3& R = d.body_rotation[6];
-    SpatialInertia& s = d.body_inertia[6];
-    s.mass_kg = 1.105;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[6](0) - pB(0)) + 0.008 * R(0, 0) + 0.091 * R(0, 2);
-    c(1) = (d.body_position_m[6](1) - pB(1)) + 0.008 * R(1, 0) + 0.091 * R(1, 2);
-    c(2) = (d.body_position_m[6](2) - pB(2)) + 0.008 * R(2, 0) + 0.091 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.0015746000000000007 * R(0, 0);
-    const double t01 = 0.0015746000000000007 * R(0, 1);
-    const double t02 = 0.00049725 * R(0, 2);
-    const double t10 = 0.0015746000000000007 * R(1, 0);
-    const double t11 = 0.0015746000000000007 * R(1, 1);
-    const double t12 = 0.00049725 * R(1, 2);
-    const double t20 = 0.0015746000000000007 * R(2, 0);
-    const double t21 = 0.0015746000000000007 * R(2, 1);
-    const double t22 = 0.00049725 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 7: l_forearm, 1.187 kg
-    const Matrix3& R = d.body_rotation[7];
-    SpatialInertia& s = d.body_inertia[7];
-    s.mass_kg = 1.187;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[7](0) - pB(0)) - 0.015564448188711036 * R(0, 0) - 0.0901710193765796 * R(0, 1) + 0.0036318449873630997 * R(0, 2);
-    c(1) = (d.body_position_m[7](1) - pB(1)) - 0.015564448188711036 * R(1, 0) - 0.0901710193765796 * R(1, 1) + 0.0036318449873630997 * R(1, 2);
-    c(2) = (d.body_position_m[7](2) - pB(2)) - 0.015564448188711036 * R(2, 0) - 0.0901710193765796 * R(2, 1) + 0.0036318449873630997 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.006667578399326029 * R(0, 0) + 0.0001905565829823082 * R(0, 1) - 1.4259336141533276e-05 * R(0, 2);
-    const double t01 = 0.0001905565829823082 * R(0, 0) + 0.0003912749359730417 * R(0, 1) + 0.00034935373546756543 * R(0, 2);
-    const double t02 = -1.4259336141533276e-05 * R(0, 0) + 0.00034935373546756543 * R(0, 1) + 0.006692384102780117 * R(0, 2);
-    const double t10 = 0.006667578399326029 * R(1, 0) + 0.0001905565829823082 * R(1, 1) - 1.4259336141533276e-05 * R(1, 2);
-    const double t11 = 0.0001905565829823082 * R(1, 0) + 0.0003912749359730417 * R(1, 1) + 0.00034935373546756543 * R(1, 2);
-    const double t12 = -1.4259336141533276e-05 * R(1, 0) + 0.00034935373546756543 * R(1, 1) + 0.006692384102780117 * R(1, 2);
-    const double t20 = 0.006667578399326029 * R(2, 0) + 0.0001905565829823082 * R(2, 1) - 1.4259336141533276e-05 * R(2, 2);
-    const double t21 = 0.0001905565829823082 * R(2, 0) + 0.0003912749359730417 * R(2, 1) + 0.00034935373546756543 * R(2, 2);
-    const double t22 = -1.4259336141533276e-05 * R(2, 0) + 0.00034935373546756543 * R(2, 1) + 0.006692384102780117 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 8: r_shoulder_1, 0.115 kg
-    const Matrix3& R = d.body_rotation[8];
-    SpatialInertia& s = d.body_inertia[8];
-    s.mass_kg = 0.115;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[8](0) - pB(0)) - 0.006 * R(0, 0) - 0.002 * R(0, 2);
-    c(1) = (d.body_position_m[8](1) - pB(1)) - 0.006 * R(1, 0) - 0.002 * R(1, 2);
-    c(2) = (d.body_position_m[8](2) - pB(2)) - 0.006 * R(2, 0) - 0.002 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 1.84e-05 * R(0, 0);
-    const double t01 = 1.84e-05 * R(0, 1);
-    const double t02 = 1.84e-05 * R(0, 2);
-    const double t10 = 1.84e-05 * R(1, 0);
-    const double t11 = 1.84e-05 * R(1, 1);
-    const double t12 = 1.84e-05 * R(1, 2);
-    const double t20 = 1.84e-05 * R(2, 0);
-    const double t21 = 1.84e-05 * R(2, 1);
-    const double t22 = 1.84e-05 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 9: r_shoulder_2, 0.238 kg
-    const Matrix3& R = d.body_rotation[9];
-    SpatialInertia& s = d.body_inertia[9];
-    s.mass_kg = 0.238;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[9](0) - pB(0)) - 0.016 * R(0, 0) - 0.004 * R(0, 1) + 0.012 * R(0, 2);
-    c(1) = (d.body_position_m[9](1) - pB(1)) - 0.016 * R(1, 0) - 0.004 * R(1, 1) + 0.012 * R(1, 2);
-    c(2) = (d.body_position_m[9](2) - pB(2)) - 0.016 * R(2, 0) - 0.004 * R(2, 1) + 0.012 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 5.95e-05 * R(0, 0);
-    const double t01 = 5.9499999999999996e-05 * R(0, 1);
-    const double t02 = 5.950000000000001e-05 * R(0, 2);
-    const double t10 = 5.95e-05 * R(1, 0);
-    const double t11 = 5.9499999999999996e-05 * R(1, 1);
-    const double t12 = 5.950000000000001e-05 * R(1, 2);
-    const double t20 = 5.95e-05 * R(2, 0);
-    const double t21 = 5.9499999999999996e-05 * R(2, 1);
-    const double t22 = 5.950000000000001e-05 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 10: r_upper_arm, 1.105 kg
-    const Matrix3& R = d.body_rotation[10];
-    SpatialInertia& s = d.body_inertia[10];
-    s.mass_kg = 1.105;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[10](0) - pB(0)) + 0.008 * R(0, 0) - 0.091 * R(0, 2);
-    c(1) = (d.body_position_m[10](1) - pB(1)) + 0.008 * R(1, 0) - 0.091 * R(1, 2);
-    c(2) = (d.body_position_m[10](2) - pB(2)) + 0.008 * R(2, 0) - 0.091 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.0015746000000000007 * R(0, 0);
-    const double t01 = 0.0015746000000000007 * R(0, 1);
-    const double t02 = 0.00049725 * R(0, 2);
-    const double t10 = 0.0015746000000000007 * R(1, 0);
-    const double t11 = 0.0015746000000000007 * R(1, 1);
-    const double t12 = 0.00049725 * R(1, 2);
-    const double t20 = 0.0015746000000000007 * R(2, 0);
-    const double t21 = 0.0015746000000000007 * R(2, 1);
-    const double t22 = 0.00049725 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 11: r_forearm, 1.187 kg
-    const Matrix3& R = d.body_rotation[11];
-    SpatialInertia& s = d.body_inertia[11];
-    s.mass_kg = 1.187;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[11](0) - pB(0)) - 0.015564448188711036 * R(0, 0) - 0.0901710193765796 * R(0, 1) - 0.0036318449873630997 * R(0, 2);
-    c(1) = (d.body_position_m[11](1) - pB(1)) - 0.015564448188711036 * R(1, 0) - 0.0901710193765796 * R(1, 1) - 0.0036318449873630997 * R(1, 2);
-    c(2) = (d.body_position_m[11](2) - pB(2)) - 0.015564448188711036 * R(2, 0) - 0.0901710193765796 * R(2, 1) - 0.0036318449873630997 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.006667578399326029 * R(0, 0) + 0.0001905565829823082 * R(0, 1) + 1.4259336141533276e-05 * R(0, 2);
-    const double t01 = 0.0001905565829823082 * R(0, 0) + 0.0003912749359730417 * R(0, 1) - 0.00034935373546756543 * R(0, 2);
-    const double t02 = 1.4259336141533276e-05 * R(0, 0) - 0.00034935373546756543 * R(0, 1) + 0.006692384102780117 * R(0, 2);
-    const double t10 = 0.006667578399326029 * R(1, 0) + 0.0001905565829823082 * R(1, 1) + 1.4259336141533276e-05 * R(1, 2);
-    const double t11 = 0.0001905565829823082 * R(1, 0) + 0.0003912749359730417 * R(1, 1) - 0.00034935373546756543 * R(1, 2);
-    const double t12 = 1.4259336141533276e-05 * R(1, 0) - 0.00034935373546756543 * R(1, 1) + 0.006692384102780117 * R(1, 2);
-    const double t20 = 0.006667578399326029 * R(2, 0) + 0.0001905565829823082 * R(2, 1) + 1.4259336141533276e-05 * R(2, 2);
-    const double t21 = 0.0001905565829823082 * R(2, 0) + 0.0003912749359730417 * R(2, 1) - 0.00034935373546756543 * R(2, 2);
-    const double t22 = 1.4259336141533276e-05 * R(2, 0) - 0.00034935373546756543 * R(2, 1) + 0.006692384102780117 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 12: l_hip_1, 0.92 kg
-    const Matrix3& R = d.body_rotation[12];
-    SpatialInertia& s = d.body_inertia[12];
-    s.mass_kg = 0.92;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[12](0) - pB(0)) + 0.006 * R(0, 2);
-    c(1) = (d.body_position_m[12](1) - pB(1)) + 0.006 * R(1, 2);
-    c(2) = (d.body_position_m[12](2) - pB(2)) + 0.006 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.00039867 * R(0, 0);
-    const double t01 = 0.00039867 * R(0, 1);
-    const double t02 = 0.000414 * R(0, 2);
-    const double t10 = 0.00039867 * R(1, 0);
-    const double t11 = 0.00039867 * R(1, 1);
-    const double t12 = 0.000414 * R(1, 2);
-    const double t20 = 0.00039867 * R(2, 0);
-    const double t21 = 0.00039867 * R(2, 1);
-    const double t22 = 0.000414 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 13: l_hip_2, 0.541 kg
-    const Matrix3& R = d.body_rotation[13];
-    SpatialInertia& s = d.body_inertia[13];
-    s.mass_kg = 0.541;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[13](0) - pB(0)) + 0.054 * R(0, 0);
-    c(1) = (d.body_position_m[13](1) - pB(1)) + 0.054 * R(1, 0);
-    c(2) = (d.body_position_m[13](2) - pB(2)) + 0.054 * R(2, 0);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.00024345 * R(0, 0);
-    const double t01 = 0.00023442999999999988 * R(0, 1);
-    const double t02 = 0.00023442999999999988 * R(0, 2);
-    const double t10 = 0.00024345 * R(1, 0);
-    const double t11 = 0.00023442999999999988 * R(1, 1);
-    const double t12 = 0.00023442999999999988 * R(1, 2);
-    const double t20 = 0.00024345 * R(2, 0);
-    const double t21 = 0.00023442999999999988 * R(2, 1);
-    const double t22 = 0.00023442999999999988 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 14: l_upper_leg, 1.806 kg
-    const Matrix3& R = d.body_rotation[14];
-    SpatialInertia& s = d.body_inertia[14];
-    s.mass_kg = 1.806;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[14](0) - pB(0)) + 0.003 * R(0, 0) - 0.079 * R(0, 2);
-    c(1) = (d.body_position_m[14](1) - pB(1)) + 0.003 * R(1, 0) - 0.079 * R(1, 2);
-    c(2) = (d.body_position_m[14](2) - pB(2)) + 0.003 * R(2, 0) - 0.079 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.006561799999999998 * R(0, 0);
-    const double t01 = 0.006561799999999998 * R(0, 1);
-    const double t02 = 0.0022575 * R(0, 2);
-    const double t10 = 0.006561799999999998 * R(1, 0);
-    const double t11 = 0.006561799999999998 * R(1, 1);
-    const double t12 = 0.0022575 * R(1, 2);
-    const double t20 = 0.006561799999999998 * R(2, 0);
-    const double t21 = 0.006561799999999998 * R(2, 1);
-    const double t22 = 0.0022575 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 15: l_lower_leg, 1.472 kg
-    const Matrix3& R = d.body_rotation[15];
-    SpatialInertia& s = d.body_inertia[15];
-    s.mass_kg = 1.472;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[15](0) - pB(0)) + 0.001 * R(0, 0) - 0.089 * R(0, 1) - 0.004 * R(0, 2);
-    c(1) = (d.body_position_m[15](1) - pB(1)) + 0.001 * R(1, 0) - 0.089 * R(1, 1) - 0.004 * R(1, 2);
-    c(2) = (d.body_position_m[15](2) - pB(2)) + 0.001 * R(2, 0) - 0.089 * R(2, 1) - 0.004 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.003729099999999999 * R(0, 0);
-    const double t01 = 0.0011776 * R(0, 1);
-    const double t02 = 0.003729099999999999 * R(0, 2);
-    const double t10 = 0.003729099999999999 * R(1, 0);
-    const double t11 = 0.0011776 * R(1, 1);
-    const double t12 = 0.003729099999999999 * R(1, 2);
-    const double t20 = 0.003729099999999999 * R(2, 0);
-    const double t21 = 0.0011776 * R(2, 1);
-    const double t22 = 0.003729099999999999 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 16: l_ankle_1, 0.68 kg
-    const Matrix3& R = d.body_rotation[16];
-    SpatialInertia& s = d.body_inertia[16];
-    s.mass_kg = 0.68;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[16](0) - pB(0)) + 0.015 * R(0, 0) + 0.001 * R(0, 2);
-    c(1) = (d.body_position_m[16](1) - pB(1)) + 0.015 * R(1, 0) + 0.001 * R(1, 2);
-    c(2) = (d.body_position_m[16](2) - pB(2)) + 0.015 * R(2, 0) + 0.001 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.00017 * R(0, 0);
-    const double t01 = 0.00017 * R(0, 1);
-    const double t02 = 0.00017000000000000004 * R(0, 2);
-    const double t10 = 0.00017 * R(1, 0);
-    const double t11 = 0.00017 * R(1, 1);
-    const double t12 = 0.00017000000000000004 * R(1, 2);
-    const double t20 = 0.00017 * R(2, 0);
-    const double t21 = 0.00017 * R(2, 1);
-    const double t22 = 0.00017000000000000004 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 17: l_foot, 0.648 kg
-    const Matrix3& R = d.body_rotation[17];
-    SpatialInertia& s = d.body_inertia[17];
-    s.mass_kg = 0.648;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[17](0) - pB(0)) + 0.051 * R(0, 0) + 0.003 * R(0, 1) + 0.018 * R(0, 2);
-    c(1) = (d.body_position_m[17](1) - pB(1)) + 0.051 * R(1, 0) + 0.003 * R(1, 1) + 0.018 * R(1, 2);
-    c(2) = (d.body_position_m[17](2) - pB(2)) + 0.051 * R(2, 0) + 0.003 * R(2, 1) + 0.018 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.001323 * R(0, 0);
-    const double t01 = 0.001107 * R(0, 1);
-    const double t02 = 0.0003131999999999998 * R(0, 2);
-    const double t10 = 0.001323 * R(1, 0);
-    const double t11 = 0.001107 * R(1, 1);
-    const double t12 = 0.0003131999999999998 * R(1, 2);
-    const double t20 = 0.001323 * R(2, 0);
-    const double t21 = 0.001107 * R(2, 1);
-    const double t22 = 0.0003131999999999998 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 18: r_hip_1, 0.92 kg
-    const Matrix3& R = d.body_rotation[18];
-    SpatialInertia& s = d.body_inertia[18];
-    s.mass_kg = 0.92;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[18](0) - pB(0)) - 0.006 * R(0, 2);
-    c(1) = (d.body_position_m[18](1) - pB(1)) - 0.006 * R(1, 2);
-    c(2) = (d.body_position_m[18](2) - pB(2)) - 0.006 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.00039867 * R(0, 0);
-    const double t01 = 0.00039867 * R(0, 1);
-    const double t02 = 0.000414 * R(0, 2);
-    const double t10 = 0.00039867 * R(1, 0);
-    const double t11 = 0.00039867 * R(1, 1);
-    const double t12 = 0.000414 * R(1, 2);
-    const double t20 = 0.00039867 * R(2, 0);
-    const double t21 = 0.00039867 * R(2, 1);
-    const double t22 = 0.000414 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 19: r_hip_2, 0.541 kg
-    const Matrix3& R = d.body_rotation[19];
-    SpatialInertia& s = d.body_inertia[19];
-    s.mass_kg = 0.541;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[19](0) - pB(0)) - 0.054 * R(0, 0);
-    c(1) = (d.body_position_m[19](1) - pB(1)) - 0.054 * R(1, 0);
-    c(2) = (d.body_position_m[19](2) - pB(2)) - 0.054 * R(2, 0);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.00024345 * R(0, 0);
-    const double t01 = 0.00023442999999999988 * R(0, 1);
-    const double t02 = 0.00023442999999999988 * R(0, 2);
-    const double t10 = 0.00024345 * R(1, 0);
-    const double t11 = 0.00023442999999999988 * R(1, 1);
-    const double t12 = 0.00023442999999999988 * R(1, 2);
-    const double t20 = 0.00024345 * R(2, 0);
-    const double t21 = 0.00023442999999999988 * R(2, 1);
-    const double t22 = 0.00023442999999999988 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 20: r_upper_leg, 1.806 kg
-    const Matrix3& R = d.body_rotation[20];
-    SpatialInertia& s = d.body_inertia[20];
-    s.mass_kg = 1.806;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[20](0) - pB(0)) + 0.003 * R(0, 0) + 0.079 * R(0, 2);
-    c(1) = (d.body_position_m[20](1) - pB(1)) + 0.003 * R(1, 0) + 0.079 * R(1, 2);
-    c(2) = (d.body_position_m[20](2) - pB(2)) + 0.003 * R(2, 0) + 0.079 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.006561799999999998 * R(0, 0);
-    const double t01 = 0.006561799999999998 * R(0, 1);
-    const double t02 = 0.0022575 * R(0, 2);
-    const double t10 = 0.006561799999999998 * R(1, 0);
-    const double t11 = 0.006561799999999998 * R(1, 1);
-    const double t12 = 0.0022575 * R(1, 2);
-    const double t20 = 0.006561799999999998 * R(2, 0);
-    const double t21 = 0.006561799999999998 * R(2, 1);
-    const double t22 = 0.0022575 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 21: r_lower_leg, 1.472 kg
-    const Matrix3& R = d.body_rotation[21];
-    SpatialInertia& s = d.body_inertia[21];
-    s.mass_kg = 1.472;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[21](0) - pB(0)) + 0.001 * R(0, 0) - 0.089 * R(0, 1) + 0.004 * R(0, 2);
-    c(1) = (d.body_position_m[21](1) - pB(1)) + 0.001 * R(1, 0) - 0.089 * R(1, 1) + 0.004 * R(1, 2);
-    c(2) = (d.body_position_m[21](2) - pB(2)) + 0.001 * R(2, 0) - 0.089 * R(2, 1) + 0.004 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.003729099999999999 * R(0, 0);
-    const double t01 = 0.0011776 * R(0, 1);
-    const double t02 = 0.003729099999999999 * R(0, 2);
-    const double t10 = 0.003729099999999999 * R(1, 0);
-    const double t11 = 0.0011776 * R(1, 1);
-    const double t12 = 0.003729099999999999 * R(1, 2);
-    const double t20 = 0.003729099999999999 * R(2, 0);
-    const double t21 = 0.0011776 * R(2, 1);
-    const double t22 = 0.003729099999999999 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 22: r_ankle_1, 0.68 kg
-    const Matrix3& R = d.body_rotation[22];
-    SpatialInertia& s = d.body_inertia[22];
-    s.mass_kg = 0.68;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[22](0) - pB(0)) + 0.015 * R(0, 0) - 0.001 * R(0, 2);
-    c(1) = (d.body_position_m[22](1) - pB(1)) + 0.015 * R(1, 0) - 0.001 * R(1, 2);
-    c(2) = (d.body_position_m[22](2) - pB(2)) + 0.015 * R(2, 0) - 0.001 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.00017 * R(0, 0);
-    const double t01 = 0.00017 * R(0, 1);
-    const double t02 = 0.00017000000000000004 * R(0, 2);
-    const double t10 = 0.00017 * R(1, 0);
-    const double t11 = 0.00017 * R(1, 1);
-    const double t12 = 0.00017000000000000004 * R(1, 2);
-    const double t20 = 0.00017 * R(2, 0);
-    const double t21 = 0.00017 * R(2, 1);
-    const double t22 = 0.00017000000000000004 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
-  }
-  {
-    // body 23: r_foot, 0.648 kg
-    const Matrix3& R = d.body_rotation[23];
-    SpatialInertia& s = d.body_inertia[23];
-    s.mass_kg = 0.648;
-    Vector3 c;  // CoM relative to the base origin, world axes
-    c(0) = (d.body_position_m[23](0) - pB(0)) - 0.051 * R(0, 0) - 0.003 * R(0, 1) - 0.018 * R(0, 2);
-    c(1) = (d.body_position_m[23](1) - pB(1)) - 0.051 * R(1, 0) - 0.003 * R(1, 1) - 0.018 * R(1, 2);
-    c(2) = (d.body_position_m[23](2) - pB(2)) - 0.051 * R(2, 0) - 0.003 * R(2, 1) - 0.018 * R(2, 2);
-    s.first_moment_kgm = s.mass_kg * c;
-    const double t00 = 0.001323 * R(0, 0);
-    const double t01 = 0.001107 * R(0, 1);
-    const double t02 = 0.0003131999999999998 * R(0, 2);
-    const double t10 = 0.001323 * R(1, 0);
-    const double t11 = 0.001107 * R(1, 1);
-    const double t12 = 0.0003131999999999998 * R(1, 2);
-    const double t20 = 0.001323 * R(2, 0);
-    const double t21 = 0.001107 * R(2, 1);
-    const double t22 = 0.0003131999999999998 * R(2, 2);
-    const double cc = c.squaredNorm();
-    s.rotational_kgm2(0, 0) = t00 * R(0, 0) + t01 * R(0, 1) + t02 * R(0, 2) + s.mass_kg * (cc - c(0) * c(0));
-    s.rotational_kgm2(0, 1) = t00 * R(1, 0) + t01 * R(1, 1) + t02 * R(1, 2) + s.mass_kg * (-c(0) * c(1));
-    s.rotational_kgm2(1, 0) = s.rotational_kgm2(0, 1);
-    s.rotational_kgm2(0, 2) = t00 * R(2, 0) + t01 * R(2, 1) + t02 * R(2, 2) + s.mass_kg * (-c(0) * c(2));
-    s.rotational_kgm2(2, 0) = s.rotational_kgm2(0, 2);
-    s.rotational_kgm2(1, 1) = t10 * R(1, 0) + t11 * R(1, 1) + t12 * R(1, 2) + s.mass_kg * (cc - c(1) * c(1));
-    s.rotational_kgm2(1, 2) = t10 * R(2, 0) + t11 * R(2, 1) + t12 * R(2, 2) + s.mass_kg * (-c(1) * c(2));
-    s.rotational_kgm2(2, 1) = s.rotational_kgm2(1, 2);
-    s.rotational_kgm2(2, 2) = t20 * R(2, 0) + t21 * R(2, 1) + t22 * R(2, 2) + s.mass_kg * (cc - c(2) * c(2));
+  for (int k = 0; k < kNumBodies; ++k) {
+    const BodyTable& b = kBodies[k];
+    const Matrix3& R = d.body_rotation[k];
+    SpatialInertia& s = d.body_inertia[k];
+    const double* i = b.inertia_kgm2;
+    Matrix3 I;
+    I << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];
+    // CoM relative to the base origin, world axes
+    const Vector3 c = (d.body_position_m[k] - pB) + R * Vector3(b.com_m[0], b.com_m[1], b.com_m[2]);
+    s.mass_kg = b.mass_kg;
+    s.first_moment_kgm = b.mass_kg * c;
+    d.joint_axis_moment_m[k] = (d.body_position_m[k] - pB).cross(R.col(2));  // 0 for the base
+    const Matrix3 T = R * I;
+    s.rotational_kgm2.noalias() = T * R.transpose();
+    s.rotational_kgm2 += b.mass_kg * (c.squaredNorm() * Matrix3::Identity() - c * c.transpose());
   }
 }
 
@@ -797,11 +90,8 @@ void mass_matrix(Data& d) {
     add(Ic[kBodies[k].parent], Ic[k]);
   }
   MassMatrix& M = d.mass_matrix;
-  std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis
-  for (int k = 1; k < kNumBodies; ++k) {
-    Sw[k] = d.body_rotation[k].col(2);
-    Sv[k] = (d.body_position_m[k] - d.body_position_m[0]).cross(Sw[k]);
-  }
+  const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes
+  auto Sw = [&d](int k) { return d.body_rotation[k].col(2); };  // angular parts
   {
     // base block: [m 1, -h^; h^, I] in the order [linear; angular]
     const SpatialInertia& s = Ic[0];
@@ -814,11 +104,11 @@ void mass_matrix(Data& d) {
   for (int k = 1; k < kNumBodies; ++k) {
     // momentum of the subtree of joint k moved at unit rate, seen by every joint above it
     const SpatialInertia& s = Ic[k];
-    const Vector3 n = s.rotational_kgm2 * Sw[k] + s.first_moment_kgm.cross(Sv[k]);
-    const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw[k]);
+    const Vector3 n = s.rotational_kgm2 * Sw(k) + s.first_moment_kgm.cross(Sv[k]);
+    const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw(k));
     const int col = k + 5;
     for (int a = k; a > 0; a = kBodies[a].parent) {
-      M(a + 5, col) = Sw[a].dot(n) + Sv[a].dot(f);
+      M(a + 5, col) = Sw(a).dot(n) + Sv[a].dot(f);
       M(col, a + 5) = M(a + 5, col);
     }
     M.block<3, 1>(0, col) = f;
@@ -838,11 +128,8 @@ void inverse_dynamics(const DofVector& dnu, Data& d, DofVector& tau) {
 
 void gravity_forces(Data& d) {
   // g(q) = -(generalized force of gravity): subtree mass and first moment suffice
-  std::array<Vector3, kNumBodies> Sw, Sv;  // angular and linear parts of each joint axis
-  for (int k = 1; k < kNumBodies; ++k) {
-    Sw[k] = d.body_rotation[k].col(2);
-    Sv[k] = (d.body_position_m[k] - d.body_position_m[0]).cross(Sw[k]);
-  }
+  const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes
+  auto Sw = [&d](int k) { return d.body_rotation[k].col(2); };  // angular parts
   std::array<double, kNumBodies> m;
   std::array<Vector3, kNumBodies> h;
   for (int k = 0; k < kNumBodies; ++k) {
@@ -853,7 +140,7 @@ void gravity_forces(Data& d) {
   for (int i = kNumBodies - 1; i > 0; --i) {
     const int k = kTopologicalOrder[i];
     const int p = kBodies[k].parent;
-    d.gravity_forces(k + 5) = Sw[k].dot(h[k].cross(up)) + Sv[k].dot(m[k] * up);
+    d.gravity_forces(k + 5) = Sw(k).dot(h[k].cross(up)) + Sv[k].dot(m[k] * up);
     m[p] += m[k];
     h[p] += h[k];
   }

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "control/contact_set.hpp"
 #include "control/momentum_observer.hpp"
 #include "control/momentum_task.hpp"
 #include "control/partner_aware_law.hpp"
@@ -104,6 +105,74 @@ struct StandingPostureTask {
   double damping_1_s = 6.3246;   // 2 sqrt(stiffness): critical
 };
 
+// How the robot's contacts give over a tick (ContactCompliance). The grips are compliant: a
+// hand's grip gives about a millimetre under 30 N, and over a 1 ms tick its damping alone is
+// E = 5.6 per kg of give against Gamma's 0.1-0.5 per kg for the arm behind it, so the grip's
+// force is mostly what the hand's sensor reads, not what the torques make of a weld (seated,
+// the hands' RMS error drops from 17 N to 2 N: docs/controller.md, "The model of the scene").
+// The soles and thighs are rigid: modelled compliant too, with the bench's material, they
+// predict their forces as well open loop, but the law's momentum map A then loses most of
+// its authority over one tick (the forces follow the torques only in part) and its
+// pseudo-inverse asks for torques that lifted the robot off the seat within 1.3 s. Their rigid
+// rows still take the sensors' reading where the rigid model leaves a force undetermined
+// (CoupledDynamics::kRigidGive). Zero stiffness and damping: rigid.
+struct ContactModel {
+  // Each point where a sole or a thigh touches: a spring and a damper along the normal.
+  double point_stiffness_N_m = 0.0;
+  double point_damping_N_s_m = 0.0;
+  // Where a sole touches the floor, in the sole frame: the corners of the foot's collision box.
+  std::array<Eigen::Vector3d, 4> sole_points_m{
+      Eigen::Vector3d(0.085, 0.035, 0.0), Eigen::Vector3d(0.085, -0.035, 0.0),
+      Eigen::Vector3d(-0.055, 0.035, 0.0), Eigen::Vector3d(-0.055, -0.035, 0.0)};
+  // Where a thigh rests on the seat's front edge, in its contact frame: a line along the thigh.
+  std::array<Eigen::Vector3d, 2> thigh_points_m{Eigen::Vector3d(0.0, 0.0, 0.0),
+                                                Eigen::Vector3d(-0.028, 0.0, 0.0)};
+  // Each hand's grip on the bar.
+  double grip_stiffness_N_m = 3e4;
+  double grip_damping_N_s_m = 150.0;
+  double grip_stiffness_Nm_rad = 30.0;
+  double grip_damping_Nm_s_rad = 0.3;
+  // Seated, the feet rest on the floor beside the thighs on the seat.
+  bool seated_on_feet_too = true;
+  // The contacts start from their sensors' readings (CoupledDynamics::update). Off: the design
+  // note's rigid model, for a bench whose wrench readings are mostly solver error.
+  bool from_sensors = true;
+
+  // Every contact rigid (the design note's model), the feet seated too.
+  static ContactModel rigid() noexcept {
+    ContactModel m;
+    m.point_stiffness_N_m = m.point_damping_N_s_m = 0.0;
+    m.grip_stiffness_N_m = m.grip_damping_N_s_m = 0.0;
+    m.grip_stiffness_Nm_rad = m.grip_damping_Nm_s_rad = 0.0;
+    return m;
+  }
+
+  // The design note's model: rigid contacts, seated on the thighs alone, no readings.
+  static ContactModel design_note() noexcept {
+    ContactModel m = rigid();
+    m.seated_on_feet_too = false;
+    m.from_sensors = false;
+    return m;
+  }
+
+  ContactCompliance sole() const noexcept {
+    return ContactCompliance::resting_on_points(sole_points_m.data(), 4, point_stiffness_N_m,
+                                                point_damping_N_s_m);
+  }
+  // The thigh touches the seat's edge along a line (its two points): compliant with the
+  // material, or rigid, it is free to roll about that line either way.
+  ContactCompliance thigh() const noexcept {
+    if (!(point_stiffness_N_m > 0.0 || point_damping_N_s_m > 0.0))
+      return ContactCompliance::line_along_x();
+    return ContactCompliance::resting_on_points(thigh_points_m.data(), 2, point_stiffness_N_m,
+                                                point_damping_N_s_m);
+  }
+  ContactCompliance grip() const noexcept {
+    return ContactCompliance::isotropic(grip_stiffness_N_m, grip_damping_N_s_m,
+                                        grip_stiffness_Nm_rad, grip_damping_Nm_s_rad);
+  }
+};
+
 struct ControllerConfig {
   double period_s = 0.001;
   ControlMode mode = ControlMode::kPartnerAware;
@@ -131,6 +200,7 @@ struct ControllerConfig {
   double torque_limit_Nm = 60.0;       // saturation; the model's effort limit if lower
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
   SensorLimits sensor_limits{};
+  ContactModel contact_model{};
   // The standing tasks: these four act only in the final state once its CoM move has ended.
   // On by default, as a set (off: `--no-standing-tasks`): with them the robustness table's
   // runs stand in 10 of 11, without them in none, but the one with the plant's solver at 100
@@ -158,8 +228,7 @@ struct ControllerConfig {
   Eigen::Vector3d partner_anchor_p_m = Eigen::Vector3d(0.6, 0.07, 0.0);
   // The agents face each other: the partner's left hand holds the bar at the robot's right.
   bool facing = true;
-  bool bar_held = true;    // mutual hand contacts are modelled (ignored in kRobotOnly)
-  bool bar_rigid = false;  // the bar welds all four hands (a third mutual contact closes it)
+  bool bar_held = true;  // mutual hand contacts are modelled (ignored in kRobotOnly)
 };
 
 }  // namespace pact::firmware

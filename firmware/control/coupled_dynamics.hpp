@@ -19,6 +19,16 @@
 
 namespace pact::firmware {
 
+// What the compliant contacts need of a tick: the wrench each contact's sensor measured on the
+// robot [force; moment about the contact point], world axes, indexed as the contacts given to
+// update(), how old each measurement is, and the tick's length.
+struct ContactReadings {
+  double period_s = 0.001;
+  std::array<Eigen::Matrix<double, 6, 1>, kMaxContacts> wrench_on_robot{};
+  std::array<double, kMaxContacts> age_s{};
+  std::array<bool, kMaxContacts> valid{};
+};
+
 template <typename ModelH, typename ModelR>
 class CoupledDynamics {
  public:
@@ -47,11 +57,25 @@ class CoupledDynamics {
   // diagonal entry) blows the undetermined part up to r/lambda when the state is not exactly on
   // the constraint manifold. The count of dropped pivots goes into the tick status.
   static constexpr double kRankTolerance = 1e-10;
+  // The give of an axis a compliance leaves free (add_compliance): E at most 1e4.
+  static constexpr double kMinGive = 1e-4;  // kg, kg m^2
+  // A rigid axis of a measured contact: the give of a damper of 1e6 N s/m over 1 ms. Where
+  // the contacts are redundant (two thighs on a seat, welded in the rigid model, squeeze each
+  // other along the hips without any motion) Gamma is singular and the rigid model leaves the
+  // squeeze undetermined; this give sets it to what the sensors read. Where Gamma is not
+  // singular it changes the force by E / (Gamma + E), under 3 % for the robot's heaviest
+  // direction (Gamma about 0.03 per kg).
+  static constexpr double kRigidGive = 1e3;  // kg, kg m^2
 
   // After both agents' kinematics and dynamics (frames, Jacobians, dJ*nu, M factorized, h). A known
   // generalized force on R (e.g. a measured wrench not modelled as a contact) may be given.
+  // Contacts with a valid sensor reading start from it (add_compliance): their compliant axes
+  // give over the tick, E = (K h^2 + C h)^-1 on Gamma's diagonal, and their rigid axes get the
+  // slight give kRigidGive, which fixes what the rigid rows leave undetermined to the reading.
+  // Without readings every contact is rigid, as in the design note.
   void update(const ContactSet& contacts, const typename ModelH::Data& dH,
-              const typename ModelR::Data& dR, const DofsR* robot_known_force = nullptr) noexcept {
+              const typename ModelR::Data& dR, const DofsR* robot_known_force = nullptr,
+              const ContactReadings* readings = nullptr) noexcept {
     dH_ = &dH;
     dR_ = &dR;
     contacts_ = contacts;
@@ -82,6 +106,8 @@ class CoupledDynamics {
         Gamma_.template block<6, 6>(6 * j, 6 * i) = block.transpose();
       }
     }
+    anchor_ = RowsVector::Zero(rows);
+    if (readings != nullptr) add_compliance(*readings, dH, dR);
     factorize();
 
     // M_a^-1 h_a (R's h less any known force), then G3 = Gamma^-1 (Q M^-1 h - dQ V).
@@ -95,6 +121,12 @@ class CoupledDynamics {
         QH_, uH_, [](const Contact& c) { return c.involves_partner(); }, G3_);
     add_Q_times(
         QR_, uR_, [](const Contact& c) { return c.involves_robot(); }, G3_);
+    // The compliant environment contacts' reading is the robot's own; a mutual contact's is
+    // the partner's, so it goes with the partner's push (partner_push), into b_H.
+    for (int i = 0; i < contacts.count(); ++i) {
+      if (contacts[i].kind == ContactKind::kRobotEnvironment)
+        G3_.template segment<6>(6 * i) += anchor_.template segment<6>(6 * i);
+    }
     solve_gamma(G3_);
   }
 
@@ -262,9 +294,15 @@ class CoupledDynamics {
     f += G3_;
   }
 
-  // Q_H M_H^-1 B_H tau_H: what the partner's torques do to the constraints.
+  // Q_H M_H^-1 B_H tau_H: what the partner's torques do to the constraints; less, on the mutual
+  // contacts that are compliant, the grip force the partner holds now (its E a of
+  // add_compliance): both are the partner's part of the right-hand side.
   RowsVector partner_push(const JointsH& tau_H) const noexcept {
     RowsVector push = RowsVector::Zero(rows());
+    for (int i = 0; i < contacts_.count(); ++i) {
+      if (contacts_[i].kind == ContactKind::kMutual)
+        push.template segment<6>(6 * i) = -anchor_.template segment<6>(6 * i);
+    }
     add_Q_times(
         QH_, inverse_mass_times_joint_torque<ModelH>(*dH_, tau_H),
         [](const Contact& c) { return c.involves_partner(); }, push);
@@ -393,6 +431,51 @@ class CoupledDynamics {
     }
   }
 
+  // A compliant contact over the tick h, in its frame's axes: a spring K and a damper C on the
+  // constraint's violation e, f = -K e - C de. Stepped implicitly (e+ = e + h de+, de+ = de +
+  // h dde), f+ = f0 - K h de - (K h^2 + C h) dde with f0 the force now and dde = Gamma f+ +
+  // (the rest of the constraint's acceleration). So (Gamma + E) f+ = (the rigid right-hand
+  // side) + E a with E = (K h^2 + C h)^-1 on the compliant axes, a = f0 - K h de: ODE's soft
+  // constraint (CFM E), with the reading as f0. A reading aged t_a is brought to now along the
+  // spring, f0 = f_read - K t_a de. Rigid axes keep E = 0 and the rigid row. An axis the
+  // compliance leaves free (no K, no C) gets the give kMinGive: its force stays at the reading.
+
+  void add_compliance(const ContactReadings& r, const typename ModelH::Data& dH,
+                      const typename ModelR::Data& dR) noexcept {
+    using Matrix6 = Eigen::Matrix<double, 6, 6>;
+    using Vector6 = Eigen::Matrix<double, 6, 1>;
+    const double h = r.period_s;
+    for (int i = 0; i < contacts_.count(); ++i) {
+      const Contact& c = contacts_[i];
+      if (!r.valid[i] || c.robot_frame < 0) continue;
+      Vector6 de = QR_.template middleRows<6>(6 * i) * dR.nu;
+      if (c.involves_partner()) de.noalias() += QH_.template middleRows<6>(6 * i) * dH.nu;
+      // The model's wrench of a mutual contact is the one R applies on H.
+      const Vector6 f_read =
+          c.kind == ContactKind::kMutual ? Vector6(-r.wrench_on_robot[i]) : r.wrench_on_robot[i];
+      const Eigen::Matrix3d& R = dR.frame_rotation[c.robot_frame];
+      Matrix6 W = Matrix6::Zero();  // contact frame to world, force and moment
+      W.template topLeftCorner<3, 3>() = R;
+      W.template bottomRightCorner<3, 3>() = R;
+      const Vector6 de_local = W.transpose() * de;
+      const Vector6 f_local = W.transpose() * f_read;
+      Matrix6 give = h * h * c.compliance.stiffness + h * c.compliance.damping;
+      for (int k = 0; k < 6; ++k) {
+        if (c.compliance.rigid_axis[k]) {
+          give.row(k).setZero();
+          give.col(k).setZero();
+          give(k, k) = kRigidGive;
+        } else {
+          give(k, k) += kMinGive;
+        }
+      }
+      const Matrix6 E = give.inverse();  // fixed 6 x 6: no heap
+      const Vector6 a = f_local - (h + r.age_s[i]) * (c.compliance.stiffness * de_local);
+      Gamma_.template block<6, 6>(6 * i, 6 * i).noalias() += W * E * W.transpose();
+      anchor_.template segment<6>(6 * i).noalias() = W * (E * a);
+    }
+  }
+
   void factorize() noexcept {
     factor_.compute(Gamma_, kRankTolerance);
     dropped_pivots_ = factor_.dropped_pivots();
@@ -412,7 +495,8 @@ class CoupledDynamics {
   Eigen::Matrix<double, kNvH, 1> uH_;  // M_H^-1 h_H
   DofsR uR_;                           // M_R^-1 (h_R - known force)
   RowsVector G3_;
-  RowsVector partner_push_;  // Q_H M_H^-1 B_H tau_H of set_partner_torques
+  RowsVector partner_push_;  // partner_push of set_partner_torques
+  RowsVector anchor_;        // E a of the compliant contacts (add_compliance), zero elsewhere
   int dropped_pivots_ = 0;
 };
 

@@ -1,10 +1,17 @@
 // A small dense strictly convex QP, solved exactly by Goldfarb and Idnani's dual active-set
 // method (the one quadprog and eiquadprog implement):
 //   minimize 1/2 x^T G x + g^T x  subject to  n_i^T x >= b_i,  i = 1..m
-// It starts from the unconstrained minimizer and adds the most violated constraint, dropping
+// It starts from the unconstrained minimizer and adds a violated constraint at a time, dropping
 // active ones whose multiplier would turn negative, so every iterate is dual feasible and the
 // first primal feasible one is the optimum. N variables and at most M constraints, fixed at
 // compile time: no allocation, and an iteration cap that bounds a tick's cost.
+//
+// The active set is kept as Goldfarb and Idnani do, in J = L^-T Q (G = L L^T) and the upper
+// triangular R of the QR factorization of L^-1 N_A, updated by Givens rotations as constraints
+// enter and leave: O(N^2) an iteration, where refactorizing the active set's Schur complement
+// would be O(q^3) on top. Warm start: rows may carry a key; the constraints active at the last
+// answer are tried first (while violated), which is the order the method may take them in and,
+// from one tick to the next, usually the set it ends with.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -28,16 +35,20 @@ class DualActiveSetQp {
     int active = 0;  // constraints active at the answer
   };
 
-  // The constraints of the next solve: clear(), then add() each row (at most M).
+  // The constraints of the next solve: clear(), then add() each row (at most M). A key (>= 0)
+  // names the row across solves for the warm start.
   void clear() noexcept { m_ = 0; }
-  bool add(const VectorN& n, double b) noexcept {
+  bool add(const VectorN& n, double b, int key = -1) noexcept {
     if (m_ >= M) return false;
     N_.col(m_) = n;
     b_(m_) = b;
+    key_[m_] = key;
     ++m_;
     return true;
   }
   int count() const noexcept { return m_; }
+  // Forgets the last answer's active set (when the problem changes its meaning).
+  void forget_warm_start() noexcept { warm_count_ = 0; }
 
   // G symmetric positive definite. On kInfeasible or kIterationLimit x is the last iterate
   // (dual feasible, the constraints not yet satisfied as well as possible).
@@ -50,37 +61,41 @@ class DualActiveSetQp {
       return res;
     }
     x = -llt_.solve(g);
+    // J = L^-T: solve L^T J = I.
+    J_.setIdentity();
+    llt_.matrixU().solveInPlace(J_);
     q_ = 0;
-    for (int it = 0; it < max_iterations; ++it) {
-      // The most violated constraint not in the active set.
-      int p = -1;
-      double worst = -tolerance;
-      for (int i = 0; i < m_; ++i) {
-        if (is_active(i)) continue;
-        const double s = N_.col(i).dot(x) - b_(i);
-        const double scale = 1.0 + std::abs(b_(i));
-        if (s / scale < worst) {
-          worst = s / scale;
-          p = i;
+    int warm_next = 0;
+    auto finish = [&](Status st, int it) {
+      res.status = st;
+      res.iterations = it;
+      res.active = q_;
+      if (st == Status::kOptimal) {
+        warm_count_ = 0;
+        for (int k = 0; k < q_; ++k) {
+          if (key_[active_[k]] >= 0) warm_keys_[warm_count_++] = key_[active_[k]];
         }
       }
-      if (p < 0) {
-        res.iterations = it;
-        res.active = q_;
-        return res;
-      }
+      return res;
+    };
+    for (int it = 0; it < max_iterations; ++it) {
+      const int p = next_constraint(x, tolerance, warm_next);
+      if (p < 0) return finish(Status::kOptimal, it);
       double u_p = 0.0;  // the added constraint's multiplier
       // Step toward satisfying p, dropping blocking constraints, until p becomes active.
       for (;; ++it) {
-        if (it >= max_iterations) {
-          res.status = Status::kIterationLimit;
-          res.iterations = it;
-          res.active = q_;
-          return res;
+        if (it >= max_iterations) return finish(Status::kIterationLimit, it);
+        // d = J^T n_p; z = J2 d2 (the primal direction in the active set's null space) and
+        // r = R^-1 d1 (the multipliers' change).
+        d_.noalias() = J_.transpose() * N_.col(p);
+        VectorN z = VectorN::Zero();
+        for (int k = q_; k < N; ++k) z.noalias() += d_(k) * J_.col(k);
+        VectorN r;
+        for (int a = q_ - 1; a >= 0; --a) {
+          double v = d_(a);
+          for (int b = a + 1; b < q_; ++b) v -= R_(a, b) * r(b);
+          r(a) = v / R_(a, a);
         }
-        VectorN z;
-        Eigen::Matrix<double, N, 1> r;
-        directions(N_.col(p), z, r);
         // Partial (dual) step: the largest before an active multiplier reaches zero.
         double t1 = kInf;
         int drop = -1;
@@ -95,26 +110,18 @@ class DualActiveSetQp {
         const double s_p = N_.col(p).dot(x) - b_(p);
         const double t2 = std::abs(zn) > kZero ? -s_p / zn : kInf;
         const double t = std::min(t1, t2);
-        if (t >= kInf) {
-          res.status = Status::kInfeasible;
-          res.iterations = it;
-          res.active = q_;
-          return res;
-        }
+        if (t >= kInf) return finish(Status::kInfeasible, it);
         if (t2 < kInf) x += t * z;
         for (int k = 0; k < q_; ++k) u_(k) -= t * r(k);
         u_p += t;
         if (t2 <= t1) {  // p is active now
-          append(p, u_p);
+          if (!append(p, u_p)) return finish(Status::kInfeasible, it);
           break;
         }
         remove(drop);
       }
     }
-    res.status = Status::kIterationLimit;
-    res.iterations = max_iterations;
-    res.active = q_;
-    return res;
+    return finish(Status::kIterationLimit, max_iterations);
   }
 
  private:
@@ -128,58 +135,108 @@ class DualActiveSetQp {
     return false;
   }
 
-  // z = H n (the primal direction in the active constraints' null space) and r = N* n (the
-  // multipliers' change), from G z + N_A r = n, N_A^T z = 0, through the Schur complement
-  // S = N_A^T G^-1 N_A.
-  void directions(const VectorN& n, VectorN& z, VectorN& r) noexcept {
-    const VectorN Ginv_n = llt_.solve(n);
-    if (q_ == 0) {
-      z = Ginv_n;
-      return;
-    }
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N> S(q_, q_);
-    for (int a = 0; a < q_; ++a) {
-      for (int b = 0; b <= a; ++b) {
-        S(a, b) = S(b, a) = N_.col(active_[a]).dot(Ginv_NA_.col(b));
+  // The next constraint to add: the last answer's active ones first, while violated, then the
+  // most violated one (relative to its bound's size); -1 when none is violated.
+  int next_constraint(const VectorN& x, double tolerance, int& warm_next) const noexcept {
+    while (warm_next < warm_count_) {
+      const int key = warm_keys_[warm_next++];
+      for (int i = 0; i < m_; ++i) {
+        if (key_[i] != key) continue;
+        if (!is_active(i) && (N_.col(i).dot(x) - b_(i)) / (1.0 + std::abs(b_(i))) < -tolerance)
+          return i;
+        break;
       }
     }
-    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1> rhs(q_);
-    for (int a = 0; a < q_; ++a) rhs(a) = N_.col(active_[a]).dot(Ginv_n);
-    schur_.compute(S);
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1> ra = schur_.solve(rhs);
-    z = Ginv_n;
-    for (int a = 0; a < q_; ++a) {
-      z.noalias() -= ra(a) * Ginv_NA_.col(a);
-      r(a) = ra(a);
+    int p = -1;
+    double worst = -tolerance;
+    for (int i = 0; i < m_; ++i) {
+      const double s = N_.col(i).dot(x) - b_(i);
+      const double scale = 1.0 + std::abs(b_(i));
+      if (s / scale < worst && !is_active(i)) {
+        worst = s / scale;
+        p = i;
+      }
     }
+    return p;
   }
 
-  void append(int i, double multiplier) noexcept {
-    if (q_ >= N) return;  // at most N independent active constraints
+  // Givens rotation of (a, b) to (h, 0): c, s with c a + s b = h, -s a + c b = 0.
+  static void givens(double a, double b, double& c, double& s, double& h) noexcept {
+    h = std::hypot(a, b);
+    if (h == 0.0) {
+      c = 1.0;
+      s = 0.0;
+      return;
+    }
+    c = a / h;
+    s = b / h;
+  }
+
+  // Constraint i enters with its d = J^T n_i (in d_): rotations of J's columns q..N-1 zero
+  // d below position q, and R gains d's first q + 1 entries as its new column. False when n_i
+  // depends on the active set's normals (then it cannot enter).
+  bool append(int i, double multiplier) noexcept {
+    if (q_ >= N) return false;
+    for (int j = N - 1; j > q_; --j) {
+      double c, s, h;
+      givens(d_(j - 1), d_(j), c, s, h);
+      if (s == 0.0) continue;
+      d_(j - 1) = h;
+      d_(j) = 0.0;
+      for (int k = 0; k < N; ++k) {
+        const double a = J_(k, j - 1), b = J_(k, j);
+        J_(k, j - 1) = c * a + s * b;
+        J_(k, j) = -s * a + c * b;
+      }
+    }
+    if (std::abs(d_(q_)) <= kZero * (1.0 + d_.norm())) return false;
+    for (int a = 0; a <= q_; ++a) R_(a, q_) = d_(a);
     active_[q_] = i;
     u_(q_) = multiplier;
-    Ginv_NA_.col(q_) = llt_.solve(N_.col(i));
     ++q_;
+    return true;
   }
 
+  // The active constraint at position k leaves: R loses its column k, and rotations of rows
+  // (and of J's matching columns) bring it back to upper triangular.
   void remove(int k) noexcept {
     for (int a = k; a + 1 < q_; ++a) {
       active_[a] = active_[a + 1];
       u_(a) = u_(a + 1);
-      Ginv_NA_.col(a) = Ginv_NA_.col(a + 1);
+      for (int row = 0; row <= a + 1; ++row) R_(row, a) = R_(row, a + 1);
     }
     --q_;
+    for (int a = k; a < q_; ++a) {
+      double c, s, h;
+      givens(R_(a, a), R_(a + 1, a), c, s, h);
+      R_(a, a) = h;
+      R_(a + 1, a) = 0.0;
+      for (int col = a + 1; col < q_; ++col) {
+        const double x1 = R_(a, col), x2 = R_(a + 1, col);
+        R_(a, col) = c * x1 + s * x2;
+        R_(a + 1, col) = -s * x1 + c * x2;
+      }
+      for (int row = 0; row < N; ++row) {
+        const double x1 = J_(row, a), x2 = J_(row, a + 1);
+        J_(row, a) = c * x1 + s * x2;
+        J_(row, a + 1) = -s * x1 + c * x2;
+      }
+    }
   }
 
   Eigen::Matrix<double, N, M> N_;
   Eigen::Matrix<double, M, 1> b_;
+  std::array<int, M> key_{};
   int m_ = 0;
   Eigen::LLT<MatrixN> llt_;
+  MatrixN J_;                    // L^-T Q
+  MatrixN R_ = MatrixN::Zero();  // upper triangular, q x q in use
+  VectorN d_;                    // J^T n of the constraint being added
   std::array<int, N> active_{};
   VectorN u_ = VectorN::Zero();  // the active constraints' multipliers
-  MatrixN Ginv_NA_;              // G^-1 n_i of the active constraints, in their order
-  Eigen::LDLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>> schur_;
   int q_ = 0;
+  std::array<int, N> warm_keys_{};  // keys active at the last optimal answer
+  int warm_count_ = 0;
 };
 
 }  // namespace pact::firmware

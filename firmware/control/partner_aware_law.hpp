@@ -106,6 +106,14 @@ class PartnerAwareLaw {
 
   const TaskMatrix& Delta() const noexcept { return Delta_; }
 
+  // V's rate under a momentum rate dchi, whatever torque gave it: with d(integral)/dt = chi~,
+  // dV = chi~^T (K_d (dchi - dchi_d) + K_p integral). For the torque the robot sent (saturated,
+  // or the QP's on the feet) this is what the Lyapunov argument gets, not the law's ideal.
+  static double V_rate(const LawGains<P>& g, const TaskVector& chi_err, const TaskVector& dchi,
+                       const TaskVector& dchi_d, const TaskVector& integral) noexcept {
+    return chi_err.dot(g.K_d * (dchi - dchi_d) + g.K_p * integral);
+  }
+
  private:
   TaskMatrix Delta_;
   Eigen::Matrix<double, N, P> WDt_;  // W^-1 Delta^T

@@ -22,6 +22,7 @@
 #include "control/momentum_observer.hpp"
 #include "control/momentum_task.hpp"
 #include "control/partner_aware_law.hpp"
+#include "control/scene_contacts.hpp"
 #include "control/sensor_check.hpp"
 #include "control/standing_ramp.hpp"
 #include "control/tick_status.hpp"
@@ -71,6 +72,10 @@ class SitToStandController {
   // The contacts of the coupled model, in the order of the status's contact rows: all of the
   // state's, or robot-only R's own (the bar's are then a measured force, not contacts).
   const ContactSet& contacts() const noexcept { return coupled_.contacts(); }
+  // The scene's contacts in the current state with the compliances of m: the partner's feet,
+  // the grasps of the bar, the robot's thighs or soles (and both, seated on m's feet too). The
+  // controller's own are those of its config's ContactModel.
+  ContactSet scene_contacts(const ContactModel& m) const noexcept;
 
  private:
   void control(const Sensors& s, double dt_s, Commands& cmd) noexcept;
@@ -181,7 +186,9 @@ class SitToStandController {
   typename ModelH::Data dH_;
   CoupledDynamics<ModelH, ModelR> coupled_;
   typename CoupledDynamics<ModelH, ModelR>::RowsVector wrenches_;
-  ContactSet contacts_;
+  ContactSet grasps_;    // the mutual contacts made at init, rigid
+  ContactSet contacts_;  // the scene_contacts of config_.contact_model
+  ContactReadings readings_;
   RobotContacts robot_contacts_ = RobotContacts::kUpperLegs;
   MinJerk<kNR> posture_reference_;
   JointsR kp_, torque_limit_;
@@ -192,6 +199,11 @@ class SitToStandController {
   // Both soles' 9 limits, two bounds per torque, two per joint range.
   static constexpr int kQpRows = 2 * 9 + 4 * kNR;
   using Qp = DualActiveSetQp<kNR, kQpRows>;
+  // The QP rows' keys for its warm start: each sole limit by the sole's frame and its row, each
+  // torque bound and joint-range bound by its joint and side.
+  static constexpr int kQpKeySole = 0;
+  static constexpr int kQpKeyTorque = 9 * ModelR::kNumFrames;
+  static constexpr int kQpKeyRange = kQpKeyTorque + 2 * kNR;
   Qp qp_;
   typename CoupledDynamics<ModelH, ModelR>::template RowsBy<kNR> qp_G2_;  // f* = G2 tau + f_free
   typename CoupledDynamics<ModelH, ModelR>::RowsVector qp_f_free_;
@@ -199,6 +211,9 @@ class SitToStandController {
   JointsR qp_a0_;
   Eigen::Matrix<double, 6, kNR> qp_base_H_;  // dnu_base = H_base tau + a0_base
   Vector6 qp_base_a0_;
+  typename Qp::Result qp_result_{};  // this tick's, if qp_ran_
+  bool qp_ran_ = false;
+  double dV_sent_ = 0.0;
   std::uint64_t qp_failures_ = 0;
   JointsR qp_last_tau_ = JointsR::Zero();  // the last optimal solve's torque, held on a failure
   bool qp_last_valid_ = false;

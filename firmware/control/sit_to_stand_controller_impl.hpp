@@ -46,25 +46,20 @@ inline bool SitToStandController<ModelH, ModelR>::init(const Sensors& s) noexcep
     return false;
   }
   if (!estimate(s)) return false;
-  contacts_.clear();
-  contacts_.add_partner_environment(static_cast<int>(FH::l_sole));
-  contacts_.add_partner_environment(static_cast<int>(FH::r_sole));
+  grasps_.clear();
   if (config_.bar_held) {
+    // Each robot hand holds the bar where a partner's hand does: one grasp per pair, the
+    // partner's point placed at the robot's hand now. The bar's own loop (both partner hands on
+    // one bar) needs no third grasp: with compliant grips each grasp's force starts from the
+    // robot's hand sensor, which measures the bar's internal squeeze as it is.
     const FH h_hands[2] = {FH::l_hand_contact, FH::r_hand_contact};
     const FR r_hands[2] = {config_.facing ? FR::r_hand_contact : FR::l_hand_contact,
                            config_.facing ? FR::l_hand_contact : FR::r_hand_contact};
-    // The two hand-to-hand welds, and with bar_rigid a third (the partner's first hand to
-    // the robot's other hand) that closes the loop a rigid bar makes. Without it the model
-    // routes the squeeze between the partner's own two hands through the robot's arms and
-    // torso: during the pull it predicts about 150 N up or down on each robot hand where the
-    // sensors measure 20 N. With it the seated prediction matches the sensors, but the
-    // controller tuned on the two welds does worse (docs/simulation.md), so it is off.
-    const int pairs = config_.bar_rigid ? 3 : 2;
-    for (int k = 0; k < pairs; ++k) {
-      const int hf = static_cast<int>(h_hands[k % 2]);
-      const int rf = static_cast<int>(r_hands[k == 2 ? 1 : k]);
-      contacts_.add_mutual(hf, rf, dH_.frame_rotation[hf], dH_.frame_position_m[hf],
-                           dR_.frame_position_m[rf]);
+    for (int k = 0; k < 2; ++k) {
+      const int hf = static_cast<int>(h_hands[k]);
+      const int rf = static_cast<int>(r_hands[k]);
+      grasps_.add_mutual(hf, rf, dH_.frame_rotation[hf], dH_.frame_position_m[hf],
+                         dR_.frame_position_m[rf]);
     }
   }
   set_robot_contacts(RobotContacts::kUpperLegs);
@@ -105,15 +100,18 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
   // measured hand wrenches as a known force.
   JointsH tau_H;
   for (int j = 0; j < kNH; ++j) tau_H(j) = s.partner.joints[j].torque_Nm;
+  const bool from_sensors = config_.contact_model.from_sensors;
   if (config_.mode == ControlMode::kRobotOnly) {
     ContactSet own;
     for (int i = 0; i < contacts_.count(); ++i) {
       if (contacts_[i].kind == ContactKind::kRobotEnvironment) own.add(contacts_[i]);
     }
     const DofsR known = measured_hand_force(s);
-    coupled_.update(own, dH_, dR_, &known);
+    read_contacts<ModelR>(own, s.robot, dR_, config_.period_s, readings_);
+    coupled_.update(own, dH_, dR_, &known, from_sensors ? &readings_ : nullptr);
   } else {
-    coupled_.update(contacts_, dH_, dR_);
+    read_contacts<ModelR>(contacts_, s.robot, dR_, config_.period_s, readings_);
+    coupled_.update(contacts_, dH_, dR_, nullptr, from_sensors ? &readings_ : nullptr);
   }
   Eigen::Matrix<double, 6, kNR> A;
   Vector6 b_H, c;
@@ -156,6 +154,8 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
 
   JointsR limit = torque_limit_;
   limited_ = 0;
+  qp_result_ = {};
+  qp_ran_ = false;
   if (config_.contact_qp && robot_contacts_ == RobotContacts::kFeet) {
     solve_on_feet(s, posture, tau_0, weight_inv, tau);
   } else {
@@ -178,6 +178,9 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
   coupled_.contact_wrenches(tau, wrenches_);
   chi_rate_model_.noalias() = A * tau;
   chi_rate_model_ += b_H + c;
+  dV_sent_ =
+      PartnerAwareLaw<6, kNR>::V_rate(leaning ? lean_law_ : config_.law, task_.error(),
+                                      chi_rate_model_, task_.desired_rate(), task_.integral());
   observer_.set_prediction(chi_rate_model_ - observer_bias_);
 }
 
@@ -232,11 +235,13 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
   qp_.clear();
   add_sole_limits();
   for (int j = 0; j < kNR; ++j) {
-    qp_.add(JointsR::Unit(j), -torque_limit_(j) - offset(j));
-    qp_.add(-JointsR::Unit(j), -torque_limit_(j) + offset(j));
+    qp_.add(JointsR::Unit(j), -torque_limit_(j) - offset(j), kQpKeyTorque + 2 * j);
+    qp_.add(-JointsR::Unit(j), -torque_limit_(j) + offset(j), kQpKeyTorque + 2 * j + 1);
   }
   add_joint_range_limits(s);
-  const auto result = qp_.solve(P, q, tau, config_.qp.max_iterations);
+  qp_result_ = qp_.solve(P, q, tau, config_.qp.max_iterations);
+  qp_ran_ = true;
+  const auto& result = qp_result_;
   // An infeasible or unfinished QP leaves its last iterate, which is dual feasible but can be
   // far outside every bound (10^5 N m, seen with the plant at 100 solver iterations):
   // clipped, it is a bang-bang command that throws the robot off its feet. The last optimal
@@ -375,7 +380,8 @@ inline void SitToStandController<ModelH, ModelR>::add_sole_limits() noexcept {
       a.template tail<3>() = R * Eigen::Vector3d(rows[k][3], rows[k][4], rows[k][5]);
       // a . (G tau + w0) <= bound, as the solver's n . tau >= b.
       const double bound = k == 0 ? -config_.qp.min_normal_force_N : 0.0;
-      qp_.add(-(G.transpose() * a), a.dot(w0) - bound);
+      qp_.add(-(G.transpose() * a), a.dot(w0) - bound,
+              kQpKeySole + 9 * modelled[i].robot_frame + k);
     }
   }
 }
@@ -394,9 +400,11 @@ inline void SitToStandController<ModelH, ModelR>::add_joint_range_limits(
     const AccelerationBounds a = joint_range_acceleration_bounds(q, dq, lo, hi, h);
     const double amax = a.upper_rad_s2, amin = a.lower_rad_s2;
     if (amax < g.range_accel_cap_rad_s2)
-      qp_.add(-H.row(j).transpose(), a0(j) - std::max(amax, -g.range_accel_cap_rad_s2));
+      qp_.add(-H.row(j).transpose(), a0(j) - std::max(amax, -g.range_accel_cap_rad_s2),
+              kQpKeyRange + 2 * j);
     if (amin > -g.range_accel_cap_rad_s2)
-      qp_.add(H.row(j).transpose(), std::min(amin, g.range_accel_cap_rad_s2) - a0(j));
+      qp_.add(H.row(j).transpose(), std::min(amin, g.range_accel_cap_rad_s2) - a0(j),
+              kQpKeyRange + 2 * j + 1);
   }
 }
 
@@ -520,13 +528,36 @@ inline void SitToStandController<ModelH, ModelR>::step_state_machine(const Senso
 
 template <typename ModelH, typename ModelR>
 inline void SitToStandController<ModelH, ModelR>::set_robot_contacts(RobotContacts which) noexcept {
-  using FR = typename ModelR::FrameId;
-  contacts_.remove_robot_environment();
-  const bool feet = which == RobotContacts::kFeet;
-  contacts_.add_robot_environment(static_cast<int>(feet ? FR::l_sole : FR::l_upper_leg_contact));
-  contacts_.add_robot_environment(static_cast<int>(feet ? FR::r_sole : FR::r_upper_leg_contact));
   robot_contacts_ = which;
-  qp_last_valid_ = false;  // a torque held from other contacts would be stale
+  contacts_ = scene_contacts(config_.contact_model);
+  qp_last_valid_ = false;   // a torque held from other contacts would be stale
+  qp_.forget_warm_start();  // and an active set of other rows
+}
+
+template <typename ModelH, typename ModelR>
+inline ContactSet SitToStandController<ModelH, ModelR>::scene_contacts(
+    const ContactModel& m) const noexcept {
+  using FH = typename ModelH::FrameId;
+  using FR = typename ModelR::FrameId;
+  ContactSet set;
+  set.add_partner_environment(static_cast<int>(FH::l_sole));
+  set.add_partner_environment(static_cast<int>(FH::r_sole));
+  for (int i = 0; i < grasps_.count(); ++i) set.add(with_contact_model<ModelR>(grasps_[i], m));
+  const bool feet = robot_contacts_ == RobotContacts::kFeet;
+  auto add_robot = [&](FR f) {
+    Contact c;
+    c.robot_frame = static_cast<int>(f);
+    set.add(with_contact_model<ModelR>(c, m));
+  };
+  if (!feet) {
+    add_robot(FR::l_upper_leg_contact);
+    add_robot(FR::r_upper_leg_contact);
+  }
+  if (feet || m.seated_on_feet_too) {
+    add_robot(FR::l_sole);
+    add_robot(FR::r_sole);
+  }
+  return set;
 }
 
 template <typename ModelH, typename ModelR>
@@ -632,6 +663,10 @@ inline void SitToStandController<ModelH, ModelR>::fill_status(const Sensors& s, 
   st.alpha = terms_.alpha;
   st.V = terms_.V;
   st.dV_predicted = terms_.dV_predicted;
+  st.dV_sent = dV_sent_;
+  st.qp_iterations = qp_result_.iterations;
+  st.qp_active_constraints = qp_result_.active;
+  st.qp_optimal = qp_ran_ && qp_result_.status == Qp::Status::kOptimal;
   for (int k = 0; k < 6; ++k) {
     st.chi[k] = dR_.centroidal_momentum(k);
     st.chi_desired[k] = task_.desired()(k);

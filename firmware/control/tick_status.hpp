@@ -36,9 +36,10 @@ struct TickStatus {
   std::uint32_t torque_limited_joints = 0;  // bit j: joint j saturated this tick (not a fault)
   bool safe_state = true;                   // commands are zero torque plus damping
 
-  double alpha = 0.0;  // partner's contribution along the task error (< 0: it helps)
-  double V = 0.0;      // Lyapunov function
-  double dV_predicted = 0.0;
+  double alpha = 0.0;           // partner's contribution along the task error (< 0: it helps)
+  double V = 0.0;               // Lyapunov function
+  double dV_predicted = 0.0;    // the law's, for its own unsaturated torque
+  double dV_sent = 0.0;         // the model's, for the torque sent (PartnerAwareLaw::V_rate)
   std::array<double, 6> chi{};  // centroidal momentum [linear; angular]
   std::array<double, 6> chi_desired{};
   std::array<double, 6> chi_error{};
@@ -65,7 +66,13 @@ struct TickStatus {
   int num_joints = 0;
   std::array<double, kStatusMaxJoints> torque_command_Nm{};
   std::uint32_t transitions = 0;  // count so far
-  double compute_time_s = 0.0;    // filled by the loop that times the tick
+  // The QP on the feet this tick (zero when it did not run): its iterations, the constraints
+  // active at its answer, and whether that answer was optimal (else the last optimal torque
+  // was held).
+  int qp_iterations = 0;
+  int qp_active_constraints = 0;
+  bool qp_optimal = false;
+  double compute_time_s = 0.0;  // filled by the loop that times the tick
 };
 
 }  // namespace pact::firmware

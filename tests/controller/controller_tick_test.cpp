@@ -53,7 +53,7 @@ TEST_F(ControllerTick, CommandsFiniteTorquesWithinLimits) {
   EXPECT_FALSE(status_.safe_state);
   EXPECT_EQ(status_.tick, 100u);
   EXPECT_EQ(status_.state, pact::firmware::SitToStandState::kBalancingSeated);
-  EXPECT_EQ(status_.contact_count, 6);
+  EXPECT_EQ(status_.contact_count, 8);  // partner's feet, two grasps, thighs and feet
   for (int j = 0; j < Model::kNumJoints; ++j) {
     EXPECT_EQ(cmd_.joints[j].mode, JointMode::kTorque);
     EXPECT_TRUE(std::isfinite(cmd_.joints[j].setpoint));
@@ -289,7 +289,7 @@ TEST(ControllerTickGuard, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
 // some do not: each tick whose solve failed repeats the tick before's command exactly.
 TEST(ControllerTickQp, AFailedSolveHoldsTheLastOptimalTorque) {
   pact::firmware::ControllerConfig config;
-  config.qp.max_iterations = 3;  // 121 of 499 ticks on the feet fail after a solve
+  config.qp.max_iterations = 5;  // some solves on the feet finish, some fail
   auto controller = std::make_unique<Controller>(config);
   ASSERT_TRUE(controller->init(seated_frame(0.0)));
   Commands cmd;

@@ -198,6 +198,163 @@ TEST_F(CoupledDynamicsTest, RobotTorqueMapsMatchTheKktSolve) {
   }
 }
 
+// Contacts that start from their sensors' readings (CoupledDynamics::add_compliance): the
+// wrenches against the dense soft KKT system [[M, -Q^T], [Q, E]] [dV; f] = [B tau - h; -dQ V +
+// E a], with E and a formed here from each contact's compliance in world axes.
+class CompliantContactsTest : public CoupledDynamicsTest {
+ protected:
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  // Seated on thighs and feet, both grips compliant; soles and thighs rigid (seated) or
+  // resting on their points (feet), as the controller's ContactModel can make them.
+  ContactSet compliant_set(bool seated) {
+    const Eigen::Vector3d sole_points[4] = {
+        {0.085, 0.035, 0.0}, {0.085, -0.035, 0.0}, {-0.055, 0.035, 0.0}, {-0.055, -0.035, 0.0}};
+    const auto grip = pact::firmware::ContactCompliance::isotropic(3e4, 150.0, 30.0, 0.3);
+    const auto sole =
+        pact::firmware::ContactCompliance::resting_on_points(sole_points, 4, 1.6e5, 1.6e3);
+    ContactSet base = contact_set(seated ? 0 : 1), s;
+    for (int i = 0; i < base.count(); ++i) {
+      pact::firmware::Contact c = base[i];
+      if (c.kind == pact::firmware::ContactKind::kMutual) c.compliance = grip;
+      if (!seated && c.kind == pact::firmware::ContactKind::kRobotEnvironment) c.compliance = sole;
+      s.add(c);
+    }
+    if (seated) {
+      s.add_robot_environment(id(Frame::l_sole));
+      s.add_robot_environment(id(Frame::r_sole));
+    }
+    return s;
+  }
+  pact::firmware::ContactReadings random_readings(const ContactSet& s) {
+    pact::firmware::ContactReadings r;
+    r.period_s = 1e-3;
+    for (int i = 0; i < s.count(); ++i) {
+      r.valid[i] = s[i].involves_robot();
+      for (int k = 0; k < 6; ++k) r.wrench_on_robot[i](k) = 30.0 * uniform_(rng_);
+      r.age_s[i] = 1e-3;
+    }
+    return r;
+  }
+  // E and E a of each contact, world axes, as the soft KKT system takes them.
+  void soft_terms(const ContactSet& s, const pact::firmware::ContactReadings& r, Eigen::MatrixXd& E,
+                  Eigen::VectorXd& Ea) {
+    const int m = 6 * s.count();
+    E = Eigen::MatrixXd::Zero(m, m);
+    Ea = Eigen::VectorXd::Zero(m);
+    Eigen::MatrixXd Q(m, 2 * kNv);
+    Q << coupled_.QH(), coupled_.QR();
+    Eigen::VectorXd V(2 * kNv);
+    V << H_.nu, R_.nu;
+    const double h = r.period_s;
+    for (int i = 0; i < s.count(); ++i) {
+      if (!r.valid[i]) continue;
+      const auto& c = s[i].compliance;
+      Matrix6 W = Matrix6::Zero();
+      W.topLeftCorner<3, 3>() = R_.d.frame_rotation[s[i].robot_frame];
+      W.bottomRightCorner<3, 3>() = W.topLeftCorner<3, 3>();
+      Matrix6 give = h * h * c.stiffness + h * c.damping;
+      for (int k = 0; k < 6; ++k) {
+        if (c.rigid_axis[k]) {
+          give.row(k).setZero();
+          give.col(k).setZero();
+          give(k, k) = Coupled::kRigidGive;
+        } else {
+          give(k, k) += Coupled::kMinGive;
+        }
+      }
+      const Matrix6 E_local = give.inverse();
+      const Vector6 de = W.transpose() * (Q.middleRows<6>(6 * i) * V);
+      const Vector6 f_read = s[i].kind == pact::firmware::ContactKind::kMutual
+                                 ? Vector6(-r.wrench_on_robot[i])
+                                 : r.wrench_on_robot[i];
+      const Vector6 a = W.transpose() * f_read - (h + r.age_s[i]) * c.stiffness * de;
+      E.block<6, 6>(6 * i, 6 * i) = W * E_local * W.transpose();
+      Ea.segment<6>(6 * i) = W * E_local * a;
+    }
+  }
+};
+
+TEST_F(CompliantContactsTest, WrenchesEqualTheSoftKktSolve) {
+  for (int n = 0; n < 20; ++n) {
+    randomize(H_);
+    randomize(R_);
+    const bool seated = n % 2 == 0;
+    const ContactSet s = compliant_set(seated);
+    const pact::firmware::ContactReadings r = random_readings(s);
+    coupled_.update(s, H_.d, R_.d, nullptr, &r);
+    EXPECT_EQ(coupled_.dropped_pivots(), 0) << "readings fix what the rigid rows leave open";
+    const Joints tau_H = random_torque(20.0), tau_R = random_torque(20.0);
+    Coupled::RowsVector f;
+    coupled_.contact_wrenches(tau_H, tau_R, f);
+
+    Eigen::MatrixXd E;
+    Eigen::VectorXd Ea;
+    soft_terms(s, r, E, Ea);
+    const int nv = 2 * kNv, m = coupled_.rows();
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nv + m, nv + m);
+    K.block(0, 0, kNv, kNv) = H_.d.mass_matrix;
+    K.block(kNv, kNv, kNv, kNv) = R_.d.mass_matrix;
+    Eigen::MatrixXd Q(m, nv);
+    Q << coupled_.QH(), coupled_.QR();
+    K.block(0, nv, nv, m) = -Q.transpose();
+    K.block(nv, 0, m, nv) = Q;
+    K.block(nv, nv, m, m) = E;
+    Eigen::VectorXd rhs(nv + m);
+    rhs.head(kNv) = -H_.d.bias_forces;
+    rhs.segment(6, kN) += tau_H;
+    rhs.segment(kNv, kNv) = -R_.d.bias_forces;
+    rhs.segment(kNv + 6, kN) += tau_R;
+    rhs.tail(m) = -coupled_.dQV() + Ea;
+    const Eigen::VectorXd ref = K.partialPivLu().solve(rhs).tail(m);
+    EXPECT_LT((f - ref).norm(), 1e-8 * ref.norm()) << (seated ? "seated" : "on the feet");
+
+    // The momentum task sees the same wrenches: its rate is the wrenches' plus gravity.
+    Eigen::Matrix<double, 6, kN> A;
+    Vector6 b_H, c;
+    coupled_.set_partner_torques(tau_H);
+    coupled_.robot_momentum_task(A, b_H, c);
+    Dofs dnu_R = -R_.d.bias_forces + coupled_.QR().transpose() * f;
+    dnu_R.tail<kN>() += tau_R;
+    Model::solve_mass_matrix(R_.d, dnu_R.data());
+    const Vector6 rate = R_.d.centroidal_matrix * dnu_R + R_.d.centroidal_bias;
+    EXPECT_LT((A * tau_R + b_H + c - rate).norm(), 1e-8 * (1.0 + rate.norm()));
+  }
+}
+
+// Seated on thighs and feet the rigid rows squeeze each other without motion (Gamma singular):
+// the squeeze follows the reading, and nothing the squeeze does not move changes.
+TEST_F(CompliantContactsTest, ARedundantSqueezeFollowsTheSensors) {
+  randomize(H_);
+  randomize(R_);
+  const ContactSet s = compliant_set(true);
+  make_consistent(s);
+  pact::firmware::ContactReadings r = random_readings(s);
+  coupled_.update(s, H_.d, R_.d);  // rigid: Gamma's null space
+  Eigen::MatrixXd Q(coupled_.rows(), 2 * kNv);
+  Q << coupled_.QH(), coupled_.QR();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Q.transpose(), Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  ASSERT_LT(sv(sv.size() - 1), 1e-9 * sv(0)) << "the seated contacts are redundant";
+  const Eigen::VectorXd squeeze = svd.matrixV().col(sv.size() - 1);  // Q^T squeeze = 0
+  const Joints tau_H = random_torque(20.0), tau_R = random_torque(20.0);
+  Coupled::RowsVector f0, f1;
+  coupled_.update(s, H_.d, R_.d, nullptr, &r);
+  coupled_.contact_wrenches(tau_H, tau_R, f0);
+  // 40 N more of the squeeze in what the robot's sensors read (the partner's soles carry none
+  // of it when seated: its rows are zero there or the robot's readings would not see it).
+  for (int i = 0; i < s.count(); ++i) {
+    if (!r.valid[i]) continue;
+    const double sign = s[i].kind == pact::firmware::ContactKind::kMutual ? -1.0 : 1.0;
+    r.wrench_on_robot[i] += sign * 40.0 * squeeze.segment<6>(6 * i);
+  }
+  coupled_.update(s, H_.d, R_.d, nullptr, &r);
+  coupled_.contact_wrenches(tau_H, tau_R, f1);
+  const Eigen::VectorXd df = f1 - f0;
+  EXPECT_NEAR(df.dot(squeeze), 40.0, 0.05 * 40.0);
+  EXPECT_LT((Q.transpose() * df).norm(), 0.05 * 40.0 * Q.norm());
+}
+
 TEST_F(CoupledDynamicsTest, RedundantContactsAreDetectedAndSolvedFinitely) {
   randomize(H_);
   randomize(R_);
@@ -242,6 +399,7 @@ struct TaskDraw {  // a random task state: CoM reference offsets and the partner
 
 struct LyapunovCase {
   double dV, KD_term, alpha, error_norm;
+  double dV_sent = 0.0, dV_sent_kkt = 0.0;  // for 0.7 times the law's torque
   Joints tau_R;
   Eigen::Matrix<double, 6, kN> Delta;
   Eigen::Matrix<double, 6, 1> bracket;
@@ -302,6 +460,16 @@ class LyapunovTest : public CoupledDynamicsTest {
     out.error_norm = terms.error_norm;
     out.Delta = law.Delta();
     out.bracket = terms.bracket;
+    // The status's dV for a torque other than the law's (saturated), against the KKT's.
+    const Joints tau_sent = 0.7 * out.tau_R;
+    const Eigen::Matrix<double, 6, 1> dchi_sent_model = A * tau_sent + b_H + c;
+    out.dV_sent = pact::firmware::PartnerAwareLaw<6, kN>::V_rate(
+        gains_, e, dchi_sent_model, task.desired_rate(), task.integral());
+    const KktSolution sent = kkt(H_, R_, coupled_, t.tau_H, tau_sent);
+    const Eigen::Matrix<double, 6, 1> dchi_sent =
+        R_.d.centroidal_matrix * sent.dV.tail(kNv) + R_.d.centroidal_bias;
+    out.dV_sent_kkt =
+        e.dot(gains_.K_d * (dchi_sent - task.desired_rate())) + e.dot(gains_.K_p * task.integral());
     return out;
   }
   // One random state of both agents and one draw of the task, through the law in `mode`.
@@ -341,6 +509,14 @@ TEST_F(LyapunovTest, PartnerAwareLawMeetsItsLyapunovEquality) {
   }
   EXPECT_GT(helping, 5);  // both signs of alpha were exercised
   EXPECT_GT(hindering, 5);
+}
+
+TEST_F(LyapunovTest, TheStatusRateOfVIsTheKktsForATorqueOtherThanTheLaws) {
+  for (int n = 0; n < 20; ++n) {
+    const LyapunovCase c = random_case(ControlMode::kPartnerAware);
+    EXPECT_LT(std::abs(c.dV_sent - c.dV_sent_kkt), 1e-8 * (1.0 + std::abs(c.dV_sent_kkt)));
+    EXPECT_GT(std::abs(c.dV_sent - c.dV), 1e-6 * (1.0 + std::abs(c.dV))) << "a different torque";
+  }
 }
 
 TEST_F(LyapunovTest, ClosedFormMomentumTaskMeetsItToo) {

@@ -91,6 +91,41 @@ TEST(DualActiveSetQp, RandomBadlyConditionedProblemsMeetTheKktConditions) {
   }
 }
 
+// The next tick's problem is this one's, a little moved: the last active set, tried first, is
+// the answer's or close to it. The same answer as a cold solve, in fewer iterations.
+TEST(DualActiveSetQp, AWarmStartTriesTheLastActiveSetFirst) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n;
+  int warm_total = 0, cold_total = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const int rows = 40;
+    Problem p = random_problem(rng, rows);
+    Qp warm;
+    auto load = [&](Qp& qp) {
+      qp.clear();
+      for (int i = 0; i < rows; ++i) ASSERT_TRUE(qp.add(p.N.col(i), p.b(i), 1000 + i));
+    };
+    load(warm);
+    VectorN x;
+    const auto first = warm.solve(p.G, p.g, x, 500);
+    ASSERT_EQ(first.status, Qp::Status::kOptimal);
+    for (int j = 0; j < kN; ++j) p.g(j) += 2.0 * n(rng);  // the next tick
+    load(warm);
+    VectorN x_warm, x_cold;
+    const auto w = warm.solve(p.G, p.g, x_warm, 500);
+    Qp cold;
+    load(cold);
+    const auto c = cold.solve(p.G, p.g, x_cold, 500);
+    ASSERT_EQ(w.status, Qp::Status::kOptimal);
+    ASSERT_EQ(c.status, Qp::Status::kOptimal);
+    expect_kkt(p, x_warm, 1e-7);
+    EXPECT_LT((x_warm - x_cold).norm(), 1e-7 * (1.0 + x_cold.norm()));
+    warm_total += w.iterations;
+    cold_total += c.iterations;
+  }
+  EXPECT_LT(warm_total, cold_total) << "warm " << warm_total << " cold " << cold_total;
+}
+
 TEST(DualActiveSetQp, ContradictoryBoundsAreReportedInfeasible) {
   std::mt19937 rng(11);
   const Problem p = random_problem(rng, 0);

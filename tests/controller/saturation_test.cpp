@@ -66,12 +66,4 @@ TEST(Saturation, ReSolvingKeepsTheMomentumRateCloserThanClipping) {
                                              << clip_error << ", re-solving by " << resolve_error;
 }
 
-TEST(Saturation, TheRigidBarAddsTheThirdWeld) {
-  ControllerConfig config;
-  config.bar_rigid = true;
-  const OneTick r = first_tick(config);
-  EXPECT_EQ(r.status.contact_count, 7);  // partner's feet, three hand welds, the upper legs
-  for (int j = 0; j < kN; ++j) EXPECT_TRUE(std::isfinite(r.cmd.joints[j].setpoint));
-}
-
 }  // namespace

@@ -27,11 +27,11 @@ TEST(ModelCheck, BothSidesOfTheCheckObeyNewtonSeated) {
     Eigen::Vector3d plant = Eigen::Vector3d(0.0, 0.0, -weight_N);
     Eigen::Vector3d model = plant;
     for (int s = 0; s < pact::hal::kNumWrenchSites; ++s) {
-      plant += t.force_plant_N[s];
-      model += t.force_model_N[s];
+      plant += t.plant.force_N[s];
+      model += t.model[0].force_N[s];
     }
-    plant_e2 += (plant - t.momentum_rate_plant.head<3>()).squaredNorm();
-    model_e2 += (model - t.momentum_rate_model.head<3>()).squaredNorm();
+    plant_e2 += (plant - t.plant.momentum_rate.head<3>()).squaredNorm();
+    model_e2 += (model - t.model[0].momentum_rate.head<3>()).squaredNorm();
     ++n;
   }
   // The plant: its sensors sample the step's last forces, and a heel touches the chair's front
@@ -44,7 +44,7 @@ TEST(ModelCheck, TheTableGivesEachStateReached) {
   pact::demo::ModelCheck check;
   pact::demo::ModelCheckTick a, b;
   a.state = 1;
-  a.force_plant_N[0] = {3.0, 0.0, 4.0};  // error 5 N, plant 5 N
+  a.plant.force_N[0] = {3.0, 0.0, 4.0};  // error 5 N, plant 5 N
   b.state = 1;                           // error 0
   check.ticks = {a, b};
   const pact::demo::ModelCheckTable t = pact::demo::model_check_table(check);

@@ -233,7 +233,9 @@ int run_validation(const RunOptions& given, const std::string& out_dir) {
   for (const StateEntry& e : r.states) std::printf("  %d at %.3f s", e.state, e.time_s);
   if (r.first_fault_s >= 0.0) std::printf("  (safe state from %.3f s)", r.first_fault_s);
   std::printf("\n\n");
-  print_model_check(model_check_table(check));
+  for (int m = 0; m < kModelCheckModels; ++m)
+    print_model_check(model_check_table(check, m), kModelCheckModelNames[m]);
+  print_model_check_legend();
   const std::string csv = out_dir + "/model_check.csv";
   if (!write_model_check_csv(check, csv)) {
     std::fprintf(stderr, "pact demo: cannot write %s\n", csv.c_str());

@@ -197,6 +197,7 @@ int main(int argc, char** argv) {
     plant = legacy.plant;
     o.experiment.partner_pull_force_N = legacy.partner_pull_force_N;
     o.experiment.force_filter_s = legacy.force_filter_s;
+    o.experiment.contact_model = legacy.contact_model;
   }
   if (set.stepper) plant.solver.stepper = given.solver.stepper;
   if (set.substeps) plant.solver.substeps = given.solver.substeps;

@@ -18,7 +18,7 @@ double p99(std::vector<double> v) {
 
 }  // namespace
 
-ModelCheckTable model_check_table(const ModelCheck& check) {
+ModelCheckTable model_check_table(const ModelCheck& check, int model) {
   ModelCheckTable table{};
   for (int st = 1; st <= 4; ++st) {
     for (int q = 0; q < kModelCheckQuantities; ++q) {
@@ -26,16 +26,17 @@ ModelCheckTable model_check_table(const ModelCheck& check) {
       double e2 = 0.0, p2 = 0.0;
       for (const ModelCheckTick& t : check.ticks) {
         if (t.state != st) continue;
-        Eigen::VectorXd model, plant;
+        const ModelPrediction& m = t.model[model];
+        Eigen::Vector3d predicted, plant;
         if (q < hal::kNumWrenchSites) {
-          model = t.force_model_N[q];
-          plant = t.force_plant_N[q];
+          predicted = m.force_N[q];
+          plant = t.plant.force_N[q];
         } else {
           const int o = q == hal::kNumWrenchSites ? 0 : 3;
-          model = t.momentum_rate_model.segment<3>(o);
-          plant = t.momentum_rate_plant.segment<3>(o);
+          predicted = m.momentum_rate.segment<3>(o);
+          plant = t.plant.momentum_rate.segment<3>(o);
         }
-        const double e = (model - plant).norm();
+        const double e = (predicted - plant).norm();
         err.push_back(e);
         e2 += e * e;
         p2 += plant.squaredNorm();
@@ -51,8 +52,8 @@ ModelCheckTable model_check_table(const ModelCheck& check) {
   return table;
 }
 
-void print_model_check(const ModelCheckTable& table) {
-  std::printf("%-6s", "state");
+void print_model_check(const ModelCheckTable& table, const char* title) {
+  std::printf("%s\n%-6s", title, "state");
   for (const char* n : kModelCheckNames) std::printf(" %20s", n);
   std::printf("\n%-6s", "");
   for (int q = 0; q < kModelCheckQuantities; ++q) std::printf(" %20s", "rms / p99 (plant)");
@@ -67,6 +68,10 @@ void print_model_check(const ModelCheckTable& table) {
     }
     std::printf("\n");
   }
+  std::printf("\n");
+}
+
+void print_model_check_legend() {
   std::printf(
       "Each cell: the error's RMS and 99th percentile over the state's ticks, and the plant's RMS "
       "in brackets. Forces on the robot at each wrench site, world axes (the model's f* for the "
@@ -74,7 +79,7 @@ void print_model_check(const ModelCheckTable& table) {
       "momentum rate, linear and angular about its CoM (the model's A tau + b_H + c).\n");
 }
 
-bool write_model_check_csv(const ModelCheck& check, const std::string& path) {
+bool write_model_check_csv(const ModelCheck& check, const std::string& path, int model) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;
   std::fprintf(f, "time_s,state");
@@ -92,11 +97,11 @@ bool write_model_check_csv(const ModelCheck& check, const std::string& path) {
   for (const ModelCheckTick& t : check.ticks) {
     std::fprintf(f, "%.3f,%d", t.time_s, t.state);
     for (int s = 0; s < hal::kNumWrenchSites; ++s) {
-      for (const auto* v : {&t.force_model_N[s], &t.force_plant_N[s]}) {
+      for (const auto* v : {&t.model[model].force_N[s], &t.plant.force_N[s]}) {
         for (int k = 0; k < 3; ++k) std::fprintf(f, ",%.4f", (*v)(k));
       }
     }
-    for (const auto* v : {&t.momentum_rate_model, &t.momentum_rate_plant}) {
+    for (const auto* v : {&t.model[model].momentum_rate, &t.plant.momentum_rate}) {
       for (int k = 0; k < 6; ++k) std::fprintf(f, ",%.4f", (*v)(k));
     }
     std::fprintf(f, "\n");

@@ -13,22 +13,31 @@
 
 namespace pact::demo {
 
-struct ModelCheckTick {
-  ModelCheckTick() {
-    for (Eigen::Vector3d& f : force_model_N) f.setZero();
-    for (Eigen::Vector3d& f : force_plant_N) f.setZero();
+// One model's prediction on one tick: the force on the robot at each wrench site, world axes
+// (zero where the site is none of its contacts), and the robot's centroidal momentum rate
+// [N; N m], for the torque the controller sent.
+struct ModelPrediction {
+  ModelPrediction() {
+    for (Eigen::Vector3d& f : force_N) f.setZero();  // Eigen leaves them unset
   }
+  std::array<Eigen::Vector3d, hal::kNumWrenchSites> force_N;
+  Eigen::Matrix<double, 6, 1> momentum_rate = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+// The models the check compares: the controller's own, as its tick used it, and the scene's
+// contacts modelled other ways on the same tick (model_alternatives.hpp).
+inline constexpr int kModelCheckModels = 3;
+inline constexpr std::array<const char*, kModelCheckModels> kModelCheckModelNames = {
+    "the controller's model (compliant grips; rigid soles and thighs, the feet too when seated)",
+    "every contact compliant (soles and thighs with the bench's contact material)",
+    "rigid contacts, seated on the thighs alone (the design note's)"};
+
+struct ModelCheckTick {
   double time_s = 0.0;
   int state = 0;
-  // The force on the robot at each wrench site, world axes: the model's f* (zero where the site
-  // is none of its contacts this tick) and the plant's sensor, fresh.
-  std::array<Eigen::Vector3d, hal::kNumWrenchSites> force_model_N;  // Eigen leaves them unset:
-  std::array<Eigen::Vector3d, hal::kNumWrenchSites> force_plant_N;  // the constructor zeroes
-  std::array<bool, hal::kNumWrenchSites> in_model{};
-  // The robot's centroidal momentum rate [N; N m]: the model's A tau + b_H + c, and the plant's
-  // over the step (its momentum's change over the period).
-  Eigen::Matrix<double, 6, 1> momentum_rate_model = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::Matrix<double, 6, 1> momentum_rate_plant = Eigen::Matrix<double, 6, 1>::Zero();
+  std::array<ModelPrediction, kModelCheckModels> model;
+  // The plant's: each site's sensor, fresh after the step, and the momentum's change over it.
+  ModelPrediction plant;
 };
 
 struct ModelCheck {
@@ -48,8 +57,9 @@ inline constexpr std::array<const char*, kModelCheckQuantities> kModelCheckNames
 
 // [state 1..4][quantity]
 using ModelCheckTable = std::array<std::array<ErrorStats, kModelCheckQuantities>, 4>;
-ModelCheckTable model_check_table(const ModelCheck& check);
-void print_model_check(const ModelCheckTable& table);
-bool write_model_check_csv(const ModelCheck& check, const std::string& path);
+ModelCheckTable model_check_table(const ModelCheck& check, int model = 0);
+void print_model_check(const ModelCheckTable& table, const char* title);
+void print_model_check_legend();  // what the tables' cells are
+bool write_model_check_csv(const ModelCheck& check, const std::string& path, int model = 0);
 
 }  // namespace pact::demo

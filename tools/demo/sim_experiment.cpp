@@ -27,6 +27,15 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
   e.controller.standing_posture.enabled = o.standing_tasks;
   e.controller.pelvis_tilt_feedback.enabled = o.standing_tasks;
   e.controller.period_s = e.plant.period_s;
+  // The controller's grip on the bar is the bench's (ContactModel says why the soles and
+  // thighs are rigid).
+  firmware::ContactModel& cm = e.controller.contact_model;
+  cm = o.contact_model;
+  const bool compliant_grip = e.plant.grip.stiffness_N_m > 0.0 && cm.from_sensors;
+  cm.grip_stiffness_N_m = compliant_grip ? e.plant.grip.stiffness_N_m : 0.0;
+  cm.grip_damping_N_s_m = compliant_grip ? e.plant.grip.damping_N_s_m : 0.0;
+  cm.grip_stiffness_Nm_rad = compliant_grip ? e.plant.grip.rotational_stiffness_Nm_rad : 0.0;
+  cm.grip_damping_Nm_s_rad = compliant_grip ? e.plant.grip.rotational_damping_Nm_s_rad : 0.0;
   const Eigen::Isometry3d ra = sim::start_pose(e.scene, sim::Agent::kRobot, "l_upper_leg_contact");
   const Eigen::Isometry3d pa = sim::start_pose(e.scene, sim::Agent::kPartner, "l_sole");
   e.controller.robot_anchor_R = ra.linear();

@@ -26,16 +26,21 @@ struct ExperimentOptions {
   double partner_pull_force_N = 25.0;
   // The state machine's force filter (s); < 0: the firmware's (50 ms).
   double force_filter_s = -1.0;
+  // The controller's model of the contacts; its grip is set to the bench's.
+  firmware::ContactModel contact_model{};
 
   // The bench the stand-up was first tuned on, whole: its plant
   // (sim::PlantConfig::unconverged_quickstep40()), a partner that only moves, and the state
-  // machine on single force samples. State 1 ended there on the plant's force noise: kept only
+  // machine on single force samples, and the design note's contact model (its sensors read
+  // mostly solver error, nothing to start from). State 1 ended there on the plant's force
+  // noise: kept only
   // for the stand-up tests made on it, until the controller is made for the converged bench.
   static ExperimentOptions unconverged_bench() {
     ExperimentOptions o;
     o.plant = sim::PlantConfig::unconverged_quickstep40();
     o.partner_pull_force_N = 0.0;
     o.force_filter_s = 0.0;
+    o.contact_model = firmware::ContactModel::design_note();
     return o;
   }
 };

@@ -11,6 +11,7 @@
 
 #include "base_lean.hpp"
 #include "control/sit_to_stand_controller.hpp"
+#include "model_alternatives.hpp"
 #include "pact/sim/plant.hpp"
 #include "pact/sim/sim_backend.hpp"
 #include "pact_icub_algorithms.hpp"
@@ -209,6 +210,14 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   backend.read(*sensors);
   driver.start(sensors->partner);
   const bool ready = controller->init(*sensors);
+  auto alternatives = std::make_unique<ModelAlternatives<Model, Model>>();
+  // The model check's alternatives (kModelCheckModelNames): every contact compliant with the
+  // bench's material, and the design note's rigid contacts on the thighs alone.
+  firmware::ContactModel compliant_scene = cc.contact_model;
+  compliant_scene.point_stiffness_N_m = pc.contact.stiffness_N_m;
+  compliant_scene.point_damping_N_s_m = pc.contact.damping_N_s_m;
+  firmware::ContactModel design_note = firmware::ContactModel::rigid();
+  design_note.seated_on_feet_too = false;
 
   RunSummary summary;
   summary.hand_pull_threshold_N = cc.sit_to_stand.hand_pull_threshold_N;
@@ -248,11 +257,10 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         for (int site = 0; site < hal::kNumWrenchSites; ++site) {
           if (sites[site] != cs[i].robot_frame) continue;
           for (int k = 0; k < 3; ++k)
-            check.force_model_N[site](k) += sign * status.contact_wrenches[6 * i + k];
-          check.in_model[site] = true;
+            check.model[0].force_N[site](k) += sign * status.contact_wrenches[6 * i + k];
         }
       }
-      for (int k = 0; k < 6; ++k) check.momentum_rate_model(k) = status.chi_rate_model[k];
+      for (int k = 0; k < 6; ++k) check.model[0].momentum_rate(k) = status.chi_rate_model[k];
       momentum_before = plant.centroidal_momentum(sim::Agent::kRobot);
     }
     if (ReplayLog* log = o.replay_log) {
@@ -345,10 +353,18 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
       const auto& sites = scene.robot.sites.wrench_frame;
       for (int site = 0; site < hal::kNumWrenchSites; ++site) {
         const hal::WrenchSample w = plant.wrench_now(sim::Agent::kRobot, site);
-        check.force_plant_N[site] = plant.frame_pose(sim::Agent::kRobot, sites[site]).linear() *
+        check.plant.force_N[site] = plant.frame_pose(sim::Agent::kRobot, sites[site]).linear() *
                                     Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
       }
-      check.momentum_rate_plant =
+      if (check.state != 0) {
+        check.model[1] =
+            alternatives->predict(*controller, compliant_scene, sensors->robot, sensors->partner,
+                                  status.torque_command_Nm, pc.period_s);
+        check.model[2] =
+            alternatives->predict(*controller, design_note, sensors->robot, sensors->partner,
+                                  status.torque_command_Nm, pc.period_s);
+      }
+      check.plant.momentum_rate =
           (plant.centroidal_momentum(sim::Agent::kRobot) - momentum_before) / pc.period_s;
       o.model_check->ticks.push_back(check);
     }

@@ -1,0 +1,72 @@
+// The robot's contacts as the coupled model takes them: which wrench sensor sits at each contact
+// frame, which compliance of the ContactModel each contact has, and the readings that its
+// compliant rows start from (CoupledDynamics::update).
+#pragma once
+
+#include <Eigen/Core>
+#include <utility>
+
+#include "control/contact_set.hpp"
+#include "control/controller_config.hpp"
+#include "control/coupled_dynamics.hpp"
+#include "pact/hal/sensor_frame.hpp"
+
+namespace pact::firmware {
+
+// The wrench site (hal::WrenchSite) at a robot contact frame, -1: none.
+template <typename ModelR>
+int wrench_site_of(int robot_frame) noexcept {
+  using FR = typename ModelR::FrameId;
+  const std::pair<FR, hal::WrenchSite> sites[hal::kNumWrenchSites] = {
+      {FR::l_hand_contact, hal::WrenchSite::kLeftHand},
+      {FR::r_hand_contact, hal::WrenchSite::kRightHand},
+      {FR::l_sole, hal::WrenchSite::kLeftFoot},
+      {FR::r_sole, hal::WrenchSite::kRightFoot},
+      {FR::l_upper_leg_contact, hal::WrenchSite::kLeftUpperLeg},
+      {FR::r_upper_leg_contact, hal::WrenchSite::kRightUpperLeg}};
+  for (const auto& [frame, site] : sites) {
+    if (static_cast<int>(frame) == robot_frame) return static_cast<int>(site);
+  }
+  return -1;
+}
+
+// A robot contact with its sensor and its compliance under m: a grip for the bar, a sole or a
+// thigh for the environment. The partner's own contacts stay rigid (no sensor of the robot's
+// measures them).
+template <typename ModelR>
+Contact with_contact_model(Contact c, const ContactModel& m) noexcept {
+  using FR = typename ModelR::FrameId;
+  if (!c.involves_robot()) return c;
+  c.robot_wrench_site = wrench_site_of<ModelR>(c.robot_frame);
+  if (c.kind == ContactKind::kMutual) {
+    c.compliance = m.grip();
+  } else if (c.robot_frame == static_cast<int>(FR::l_sole) ||
+             c.robot_frame == static_cast<int>(FR::r_sole)) {
+    c.compliance = m.sole();
+  } else {
+    c.compliance = m.thigh();
+  }
+  return c;
+}
+
+// Each contact's sensor reading in world axes (force, and moment about the contact frame's
+// origin, where the sample gives it), and its age; a contact without a valid sensor has none.
+template <typename ModelR, int kJoints>
+void read_contacts(const ContactSet& set, const hal::AgentSensors<kJoints>& robot,
+                   const typename ModelR::Data& dR, double period_s, ContactReadings& r) noexcept {
+  r.period_s = period_s;
+  for (int i = 0; i < set.count(); ++i) {
+    const int site = set[i].robot_wrench_site;
+    r.valid[i] = site >= 0 && robot.wrenches[site].valid;
+    if (!r.valid[i]) continue;
+    const hal::WrenchSample& w = robot.wrenches[site];
+    const Eigen::Matrix3d& R = dR.frame_rotation[set[i].robot_frame];
+    r.wrench_on_robot[i].template head<3>() =
+        R * Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
+    r.wrench_on_robot[i].template tail<3>() =
+        R * Eigen::Vector3d(w.wrench[3], w.wrench[4], w.wrench[5]);
+    r.age_s[i] = 1e-6 * static_cast<double>(w.age_us);
+  }
+}
+
+}  // namespace pact::firmware

@@ -1,0 +1,63 @@
+// The scene's contacts modelled other ways than the controller's model does, evaluated on the
+// controller's own tick (its estimate of both agents, the torque it sent): how the model check
+// (`tools/pact validate`) tells one model of the scene from another on one logged run, without
+// a closed-loop run per model.
+#pragma once
+
+#include <memory>
+
+#include "control/controller_config.hpp"
+#include "control/coupled_dynamics.hpp"
+#include "control/scene_contacts.hpp"
+#include "model_check.hpp"
+#include "pact/hal/sensor_frame.hpp"
+
+namespace pact::demo {
+
+template <typename ModelH, typename ModelR>
+class ModelAlternatives {
+ public:
+  static constexpr int kNR = ModelR::kNumJoints;
+  static constexpr int kNH = ModelH::kNumJoints;
+
+  // The scene's contacts in the controller's current state (Controller::scene_contacts),
+  // with the compliances and the seated feet of m.
+  template <typename Controller>
+  ModelPrediction predict(const Controller& c, const firmware::ContactModel& m,
+                          const hal::AgentSensors<kNR>& robot,
+                          const hal::AgentSensors<kNH>& partner,
+                          const std::array<double, 32>& torque_sent_Nm, double period_s) {
+    const auto& dR = c.robot_data();
+    const firmware::ContactSet set = c.scene_contacts(m);
+    firmware::ContactReadings readings;
+    firmware::read_contacts<ModelR>(set, robot, dR, period_s, readings);
+    coupled_->update(set, c.partner_data(), dR, nullptr, &readings);
+    Eigen::Matrix<double, kNH, 1> tau_H;
+    for (int j = 0; j < kNH; ++j) tau_H(j) = partner.joints[j].torque_Nm;
+    Eigen::Matrix<double, kNR, 1> tau_R;
+    for (int j = 0; j < kNR; ++j) tau_R(j) = torque_sent_Nm[j];
+    coupled_->set_partner_torques(tau_H);
+    typename Coupled::RowsVector f;
+    coupled_->contact_wrenches(tau_R, f);
+    Eigen::Matrix<double, 6, kNR> A;
+    Eigen::Matrix<double, 6, 1> b_H, c_rest;
+    coupled_->robot_momentum_task(A, b_H, c_rest);
+
+    ModelPrediction p;
+    p.momentum_rate = A * tau_R + b_H + c_rest;
+    for (int i = 0; i < set.count(); ++i) {
+      const int site = set[i].robot_wrench_site;
+      if (site < 0) continue;
+      // The model's mutual wrench is the one R applies on H: on R's hand it is minus.
+      const double sign = set[i].kind == firmware::ContactKind::kMutual ? -1.0 : 1.0;
+      p.force_N[site] += sign * f.template segment<3>(6 * i);
+    }
+    return p;
+  }
+
+ private:
+  using Coupled = firmware::CoupledDynamics<ModelH, ModelR>;
+  std::unique_ptr<Coupled> coupled_ = std::make_unique<Coupled>();
+};
+
+}  // namespace pact::demo

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -155,19 +156,40 @@ class CoupledDynamics {
   void robot_torque_maps(RowsBy<kNR>& G2, RowsVector& f_free, Eigen::Matrix<double, kNR, kNR>& H,
                          JointsR& a0, Eigen::Matrix<double, 6, kNR>& H_base,
                          Eigen::Matrix<double, 6, 1>& a0_base) const noexcept {
-    Eigen::Matrix<double, kNvR, kNR> X;  // M_R^-1 B_R
-    for (int j = 0; j < kNR; ++j) {
-      DofsR x = DofsR::Unit(6 + j);
-      ModelR::solve_mass_matrix(*dR_, x.data());
-      X.col(j) = x;
+    // X = M_R^-1 B_R, the joint columns of M_R^-1, six right-hand sides per solve.
+    Eigen::Matrix<double, kNvR, kNR> X;
+    for (int j0 = 0; j0 < kNR; j0 += 6) {
+      Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor> block =
+          Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor>::Zero();
+      const int n = std::min(6, kNR - j0);
+      for (int k = 0; k < n; ++k) block(6 + j0 + k, k) = 1.0;
+      ModelR::solve_mass_matrix6(*dR_, block.data());
+      X.middleCols(j0, n) = block.leftCols(n);
     }
+    // G2 = -Gamma^-1 Q_R X, the rows of contacts without R zero before the solve.
     G2.resize(rows(), kNR);
-    G2.noalias() = -(QR_ * X);
+    for (int i = 0; i < contacts_.count(); ++i) {
+      if (contacts_[i].involves_robot()) {
+        G2.template middleRows<6>(6 * i).noalias() = -QR_.template middleRows<6>(6 * i) * X;
+      } else {
+        G2.template middleRows<6>(6 * i).setZero();
+      }
+    }
     solve_gamma(G2);
-    for (int j = 0; j < kNR; ++j) {
-      DofsR y = QR_.transpose() * G2.col(j);
-      ModelR::solve_mass_matrix(*dR_, y.data());
-      X.col(j) += y;
+    // X += M_R^-1 Q_R^T G2.
+    Eigen::Matrix<double, kNvR, kNR> Y = Eigen::Matrix<double, kNvR, kNR>::Zero();
+    for (int i = 0; i < contacts_.count(); ++i) {
+      if (!contacts_[i].involves_robot()) continue;
+      Y.noalias() +=
+          QR_.template middleRows<6>(6 * i).transpose() * G2.template middleRows<6>(6 * i);
+    }
+    for (int j0 = 0; j0 < kNR; j0 += 6) {
+      const int n = std::min(6, kNR - j0);
+      Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor> block =
+          Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor>::Zero();
+      block.leftCols(n) = Y.middleCols(j0, n);
+      ModelR::solve_mass_matrix6(*dR_, block.data());
+      X.middleCols(j0, n) += block.leftCols(n);
     }
     H = X.template bottomRows<kNR>();
     H_base = X.template topRows<6>();

@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const double tick = reporter.median_ns["controller_tick"];
   const double naive = reporter.median_ns["naive_dense"];
-  std::printf("\nfull tick (two agents, 6 contacts, 36 rows): %.2f us median, %.2f us p99.9\n",
+  std::printf("\nfull tick (two agents, 8 contacts, 48 rows): %.2f us median, %.2f us p99.9\n",
               tick / 1000.0, reporter.p999_us["controller_tick"]);
   std::printf("naive dense composite:                      %.2f us median, %.2f us p99.9\n",
               naive / 1000.0, reporter.p999_us["naive_dense"]);

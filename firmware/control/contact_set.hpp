@@ -130,14 +130,6 @@ class ContactSet {
     return add(c);
   }
   void clear() noexcept { count_ = 0; }
-  // Drops every robot environment contact (the state machine swaps chair for feet).
-  void remove_robot_environment() noexcept {
-    int kept = 0;
-    for (int i = 0; i < count_; ++i) {
-      if (contacts_[i].kind != ContactKind::kRobotEnvironment) contacts_[kept++] = contacts_[i];
-    }
-    count_ = kept;
-  }
   int count() const noexcept { return count_; }
   int rows() const noexcept { return 6 * count_; }
   const Contact& operator[](int i) const noexcept { return contacts_[i]; }

@@ -111,7 +111,7 @@ struct StandingPostureTask {
 // force is mostly what the hand's sensor reads, not what the torques make of a weld (seated,
 // the hands' RMS error drops from 17 N to 2 N: docs/controller.md, "The model of the scene").
 // The soles and thighs are rigid: modelled compliant too, with the bench's material, they
-// predict their forces as well open loop, but the law's momentum map A then loses most of
+// predict the soles' forces better open loop, but the law's momentum map A then loses most of
 // its authority over one tick (the forces follow the torques only in part) and its
 // pseudo-inverse asks for torques that lifted the robot off the seat within 1.3 s. Their rigid
 // rows still take the sensors' reading where the rigid model leaves a force undetermined

@@ -40,8 +40,10 @@ struct KktSolution {
   Eigen::VectorXd dV, f;
 };
 
+// With E and E a given: the soft system [[M, -Q^T], [Q, E]] [dV; f] = [B tau - h; -dQ V + E a].
 KktSolution kkt(const Agent& H, const Agent& R, const Coupled& c, const Joints& tau_H,
-                const Joints& tau_R) {
+                const Joints& tau_R, const Eigen::MatrixXd* E = nullptr,
+                const Eigen::VectorXd* Ea = nullptr) {
   const int n = 2 * kNv, m = c.rows();
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + m, n + m);
   K.block(0, 0, kNv, kNv) = H.d.mass_matrix;
@@ -56,6 +58,10 @@ KktSolution kkt(const Agent& H, const Agent& R, const Coupled& c, const Joints& 
   rhs.segment(kNv, kNv) = -R.d.bias_forces;
   rhs.segment(kNv + 6, kN) += tau_R;
   rhs.tail(m) = -c.dQV();
+  if (E != nullptr) {
+    K.block(n, n, m, m) = *E;
+    rhs.tail(m) += *Ea;
+  }
   const Eigen::VectorXd x = K.completeOrthogonalDecomposition().solve(rhs);
   return {x.head(n), x.tail(m)};
 }
@@ -291,22 +297,7 @@ TEST_F(CompliantContactsTest, WrenchesEqualTheSoftKktSolve) {
     Eigen::MatrixXd E;
     Eigen::VectorXd Ea;
     soft_terms(s, r, E, Ea);
-    const int nv = 2 * kNv, m = coupled_.rows();
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nv + m, nv + m);
-    K.block(0, 0, kNv, kNv) = H_.d.mass_matrix;
-    K.block(kNv, kNv, kNv, kNv) = R_.d.mass_matrix;
-    Eigen::MatrixXd Q(m, nv);
-    Q << coupled_.QH(), coupled_.QR();
-    K.block(0, nv, nv, m) = -Q.transpose();
-    K.block(nv, 0, m, nv) = Q;
-    K.block(nv, nv, m, m) = E;
-    Eigen::VectorXd rhs(nv + m);
-    rhs.head(kNv) = -H_.d.bias_forces;
-    rhs.segment(6, kN) += tau_H;
-    rhs.segment(kNv, kNv) = -R_.d.bias_forces;
-    rhs.segment(kNv + 6, kN) += tau_R;
-    rhs.tail(m) = -coupled_.dQV() + Ea;
-    const Eigen::VectorXd ref = K.partialPivLu().solve(rhs).tail(m);
+    const Eigen::VectorXd ref = kkt(H_, R_, coupled_, tau_H, tau_R, &E, &Ea).f;
     EXPECT_LT((f - ref).norm(), 1e-8 * ref.norm()) << (seated ? "seated" : "on the feet");
 
     // The momentum task sees the same wrenches: its rate is the wrenches' plus gravity.

@@ -31,7 +31,7 @@ class ModelAlternatives {
     const firmware::ContactSet set = c.scene_contacts(m);
     firmware::ContactReadings readings;
     firmware::read_contacts<ModelR>(set, robot, dR, period_s, readings);
-    coupled_->update(set, c.partner_data(), dR, nullptr, &readings);
+    coupled_->update(set, c.partner_data(), dR, nullptr, m.from_sensors ? &readings : nullptr);
     Eigen::Matrix<double, kNH, 1> tau_H;
     for (int j = 0; j < kNH; ++j) tau_H(j) = partner.joints[j].torque_Nm;
     Eigen::Matrix<double, kNR, 1> tau_R;

@@ -216,8 +216,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   firmware::ContactModel compliant_scene = cc.contact_model;
   compliant_scene.point_stiffness_N_m = pc.contact.stiffness_N_m;
   compliant_scene.point_damping_N_s_m = pc.contact.damping_N_s_m;
-  firmware::ContactModel design_note = firmware::ContactModel::rigid();
-  design_note.seated_on_feet_too = false;
+  const firmware::ContactModel design_note = firmware::ContactModel::design_note();
 
   RunSummary summary;
   summary.hand_pull_threshold_N = cc.sit_to_stand.hand_pull_threshold_N;

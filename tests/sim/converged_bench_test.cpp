@@ -56,4 +56,17 @@ TEST(ConvergedBench, APassiveOrOpposingPartnerLeavesTheRobotSeatedAndBalanced) {
   }
 }
 
+// Partner-agnostic (the bar's pull a measured force, not modelled contacts), with a helping
+// partner: still balanced on the seat until the pull starts the move.
+TEST(ConvergedBench, RobotOnlyIsBalancedSeatedWithAHelper) {
+  RunOptions o = converged_run(PartnerMode::kHelping, 2.9);
+  o.experiment.mode = pact::firmware::ControlMode::kRobotOnly;
+  const RunSummary r = pact::demo::run_sit_to_stand(o);
+  ASSERT_EQ(r.states.size(), 1u);
+  EXPECT_EQ(r.faults, 0u);
+  ASSERT_FALSE(r.records.empty());
+  EXPECT_GT(r.records.back().chair_force_N, 100.0);
+  EXPECT_LT(r.max_base_tilt_rad, 15.0 * M_PI / 180.0);
+}
+
 }  // namespace

@@ -40,6 +40,35 @@ TEST(ModelCheck, BothSidesOfTheCheckObeyNewtonSeated) {
   EXPECT_LT(std::sqrt(model_e2 / n), 1e-6 * weight_N);
 }
 
+// Seated, the controller's model of the scene predicts every contact force the robot's sensors
+// read within issue 23's targets: the hands within 5 N RMS, the soles and thighs within 3 % of
+// the robot's weight. The design note's model, on the same ticks, misses those of the soles and
+// thighs (it has no feet seated).
+TEST(ModelCheck, SeatedTheModelPredictsEveryContactForce) {
+  pact::demo::RunOptions o;
+  o.duration_s = 2.0;
+  o.keep_records = false;
+  pact::demo::ModelCheck check;
+  o.model_check = &check;
+  pact::demo::run_sit_to_stand(o);
+  pact::demo::ModelCheck seated;
+  for (const pact::demo::ModelCheckTick& t : check.ticks) {
+    if (t.time_s >= 0.5) seated.ticks.push_back(t);  // after settling onto the seat
+  }
+  const double weight_N = pact::model::pact_icub::kTotalMass_kg * 9.81;
+  using pact::hal::WrenchSite;
+  const pact::demo::ModelCheckTable mine = pact::demo::model_check_table(seated, 0);
+  const pact::demo::ModelCheckTable note = pact::demo::model_check_table(seated, 2);
+  for (WrenchSite s : {WrenchSite::kLeftHand, WrenchSite::kRightHand}) {
+    EXPECT_LT(mine[0][static_cast<int>(s)].rms, 5.0) << "hand " << static_cast<int>(s);
+  }
+  for (WrenchSite s : {WrenchSite::kLeftFoot, WrenchSite::kRightFoot, WrenchSite::kLeftUpperLeg,
+                       WrenchSite::kRightUpperLeg}) {
+    EXPECT_LT(mine[0][static_cast<int>(s)].rms, 0.03 * weight_N) << "site " << static_cast<int>(s);
+    EXPECT_GT(note[0][static_cast<int>(s)].rms, 0.03 * weight_N) << "site " << static_cast<int>(s);
+  }
+}
+
 TEST(ModelCheck, TheTableGivesEachStateReached) {
   pact::demo::ModelCheck check;
   pact::demo::ModelCheckTick a, b;

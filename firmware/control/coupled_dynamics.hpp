@@ -156,16 +156,10 @@ class CoupledDynamics {
   void robot_torque_maps(RowsBy<kNR>& G2, RowsVector& f_free, Eigen::Matrix<double, kNR, kNR>& H,
                          JointsR& a0, Eigen::Matrix<double, 6, kNR>& H_base,
                          Eigen::Matrix<double, 6, 1>& a0_base) const noexcept {
-    // X = M_R^-1 B_R, the joint columns of M_R^-1, six right-hand sides per solve.
-    Eigen::Matrix<double, kNvR, kNR> X;
-    for (int j0 = 0; j0 < kNR; j0 += 6) {
-      Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor> block =
-          Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor>::Zero();
-      const int n = std::min(6, kNR - j0);
-      for (int k = 0; k < n; ++k) block(6 + j0 + k, k) = 1.0;
-      ModelR::solve_mass_matrix6(*dR_, block.data());
-      X.middleCols(j0, n) = block.leftCols(n);
-    }
+    // X = M_R^-1 B_R, the joint columns of M_R^-1.
+    Eigen::Matrix<double, kNvR, kNR> X = Eigen::Matrix<double, kNvR, kNR>::Zero();
+    X.template bottomRows<kNR>().setIdentity();
+    solve_mass_matrix_in_place(*dR_, X);
     // G2 = -Gamma^-1 Q_R X, the rows of contacts without R zero before the solve.
     G2.resize(rows(), kNR);
     for (int i = 0; i < contacts_.count(); ++i) {
@@ -183,14 +177,8 @@ class CoupledDynamics {
       Y.noalias() +=
           QR_.template middleRows<6>(6 * i).transpose() * G2.template middleRows<6>(6 * i);
     }
-    for (int j0 = 0; j0 < kNR; j0 += 6) {
-      const int n = std::min(6, kNR - j0);
-      Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor> block =
-          Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor>::Zero();
-      block.leftCols(n) = Y.middleCols(j0, n);
-      ModelR::solve_mass_matrix6(*dR_, block.data());
-      X.middleCols(j0, n) += block.leftCols(n);
-    }
+    solve_mass_matrix_in_place(*dR_, Y);
+    X += Y;
     H = X.template bottomRows<kNR>();
     H_base = X.template topRows<6>();
     wrenches_from_push(partner_push_, JointsR::Zero(), f_free);
@@ -406,6 +394,19 @@ class CoupledDynamics {
       const Eigen::Matrix<double, 6, 1> zi = Za.row(r).template segment<6>(6 * i).transpose();
       const Eigen::Matrix<double, 1, 6> zj = dinv(r) * Za.row(r).template segment<6>(6 * j);
       block.noalias() += zi * zj;
+    }
+  }
+
+  // X <- M_R^-1 X for kNR right-hand sides, six per generated solve.
+  static void solve_mass_matrix_in_place(const typename ModelR::Data& d,
+                                         Eigen::Matrix<double, kNvR, kNR>& X) noexcept {
+    for (int j0 = 0; j0 < kNR; j0 += 6) {
+      const int n = std::min(6, kNR - j0);
+      Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor> block =
+          Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor>::Zero();
+      block.leftCols(n) = X.middleCols(j0, n);
+      ModelR::solve_mass_matrix6(d, block.data());
+      X.middleCols(j0, n) = block.leftCols(n);
     }
   }
 

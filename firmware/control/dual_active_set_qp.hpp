@@ -173,7 +173,7 @@ class DualActiveSetQp {
   }
 
   // Constraint i enters with its d = J^T n_i (in d_): rotations of J's columns q..N-1 zero
-  // d below position q, and R gains d's first q + 1 entries as its new column. False when n_i
+  // d below position q, and R gains d's first q + 1 entries as one more column. False when n_i
   // depends on the active set's normals (then it cannot enter).
   bool append(int i, double multiplier) noexcept {
     if (q_ >= N) return false;

@@ -10,13 +10,19 @@
 
 namespace {
 
-TEST(ModelCheck, BothSidesOfTheCheckObeyNewtonSeated) {
+// The model check of the default experiment's first duration_s (seated).
+pact::demo::ModelCheck seated_check(double duration_s) {
   pact::demo::RunOptions o;
-  o.duration_s = 1.0;
+  o.duration_s = duration_s;
   o.keep_records = false;
   pact::demo::ModelCheck check;
   o.model_check = &check;
   pact::demo::run_sit_to_stand(o);
+  return check;
+}
+
+TEST(ModelCheck, BothSidesOfTheCheckObeyNewtonSeated) {
+  const pact::demo::ModelCheck check = seated_check(1.0);
   ASSERT_EQ(check.ticks.size(), 1000u);
   const double weight_N = pact::model::pact_icub::kTotalMass_kg * 9.81;
   double plant_e2 = 0.0, model_e2 = 0.0;
@@ -45,12 +51,7 @@ TEST(ModelCheck, BothSidesOfTheCheckObeyNewtonSeated) {
 // the robot's weight. The design note's model, on the same ticks, misses those of the soles and
 // thighs (it has no feet seated).
 TEST(ModelCheck, SeatedTheModelPredictsEveryContactForce) {
-  pact::demo::RunOptions o;
-  o.duration_s = 2.0;
-  o.keep_records = false;
-  pact::demo::ModelCheck check;
-  o.model_check = &check;
-  pact::demo::run_sit_to_stand(o);
+  const pact::demo::ModelCheck check = seated_check(2.0);
   pact::demo::ModelCheck seated;
   for (const pact::demo::ModelCheckTick& t : check.ticks) {
     if (t.time_s >= 0.5) seated.ticks.push_back(t);  // after settling onto the seat

@@ -189,6 +189,18 @@ class CoupledDynamics {
     a0_base = y.template head<6>();
   }
 
+  // R's accelerations for tau_R at the partner torques of set_partner_torques: dnu =
+  // M_R^-1 (B_R tau_R + Q_R^T f* - h_R) (mixed: base linear, base angular, joints), one
+  // Gamma solve and two mass matrix solves.
+  void robot_accelerations(const JointsR& tau_R, DofsR& dnu) const noexcept {
+    RowsVector f;
+    contact_wrenches(tau_R, f);
+    dnu.noalias() = QR_.transpose() * f;
+    dnu.template tail<kNR>() += tau_R;
+    ModelR::solve_mass_matrix(*dR_, dnu.data());
+    dnu -= uR_;
+  }
+
   // G1 = -Gamma^-1 Q_H M_H^-1 B_H and G2 = -Gamma^-1 Q_R M_R^-1 B_R, explicitly: one mass
   // matrix solve per joint and 46 Gamma solves, so for tests and tools, not for the tick.
   void explicit_gains(RowsBy<kNH>& G1, RowsBy<kNR>& G2) const noexcept {

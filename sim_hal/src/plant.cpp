@@ -420,6 +420,14 @@ double Plant::applied_torque_Nm(Agent a, int joint) const noexcept {
   const AgentSim& s = impl_->agents[static_cast<int>(a)];
   return joint < static_cast<int>(s.applied_Nm.size()) ? s.applied_Nm[joint] : 0.0;
 }
+double Plant::joint_velocity_rad_s(Agent a, int joint) const noexcept {
+  const AgentSim& s = impl_->agents[static_cast<int>(a)];
+  if (joint < 0 || joint >= static_cast<int>(s.hinges.size())) return 0.0;
+  const int child = joint + 1, parent = s.setup->model.bodies[child].parent;
+  const Eigen::Vector3d w =
+      vec(dBodyGetAngularVel(s.bodies[child])) - vec(dBodyGetAngularVel(s.bodies[parent]));
+  return w.dot(detail::rotation_of(s.bodies[child]).col(2));
+}
 void Plant::silence_joint(Agent a, int joint, bool silent) noexcept {
   AgentSim& s = impl_->agents[static_cast<int>(a)];
   if (joint >= 0 && joint < static_cast<int>(s.silent.size())) s.silent[joint] = silent ? 1 : 0;

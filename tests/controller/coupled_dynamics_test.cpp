@@ -297,13 +297,21 @@ TEST_F(CompliantContactsTest, WrenchesEqualTheSoftKktSolve) {
     Eigen::MatrixXd E;
     Eigen::VectorXd Ea;
     soft_terms(s, r, E, Ea);
-    const Eigen::VectorXd ref = kkt(H_, R_, coupled_, tau_H, tau_R, &E, &Ea).f;
+    const KktSolution sol = kkt(H_, R_, coupled_, tau_H, tau_R, &E, &Ea);
+    const Eigen::VectorXd& ref = sol.f;
     EXPECT_LT((f - ref).norm(), 1e-8 * ref.norm()) << (seated ? "seated" : "on the feet");
+
+    // The model check's accelerations of R are the soft KKT's.
+    coupled_.set_partner_torques(tau_H);
+    Dofs dnu;
+    coupled_.robot_accelerations(tau_R, dnu);
+    const Dofs dnu_ref = sol.dV.segment<kNv>(kNv);
+    EXPECT_LT((dnu - dnu_ref).norm(), 1e-8 * (1.0 + dnu_ref.norm()))
+        << (seated ? "seated" : "on the feet");
 
     // The momentum task sees the same wrenches: its rate is the wrenches' plus gravity.
     Eigen::Matrix<double, 6, kN> A;
     Vector6 b_H, c;
-    coupled_.set_partner_torques(tau_H);
     coupled_.robot_momentum_task(A, b_H, c);
     Dofs dnu_R = -R_.d.bias_forces + coupled_.QR().transpose() * f;
     dnu_R.tail<kN>() += tau_R;

@@ -76,8 +76,16 @@ TEST(ModelCheck, TheTableGivesEachStateReached) {
   a.state = 1;
   a.plant.force_N[0] = {3.0, 0.0, 4.0};  // error 5 N, plant 5 N
   b.state = 1;                           // error 0
+  a.joints = b.joints = 2;               // the joints' accelerations are one vector
+  a.plant.joint_accel_rad_s2[0] = 3.0;
+  a.plant.joint_accel_rad_s2[1] = 4.0;
+  a.model[0].joint_accel_rad_s2[2] = 100.0;  // beyond the tick's joints: not counted
   check.ticks = {a, b};
   const pact::demo::ModelCheckTable t = pact::demo::model_check_table(check);
+  constexpr int kJointAccel = pact::hal::kNumWrenchSites + 2;
+  EXPECT_STREQ(pact::demo::kModelCheckNames[kJointAccel], "dds rad/s^2");
+  EXPECT_NEAR(t[0][kJointAccel].rms, std::sqrt(25.0 / 2.0), 1e-12);
+  EXPECT_NEAR(t[0][kJointAccel].p99, 5.0, 1e-12);
   EXPECT_EQ(t[0][0].ticks, 2);
   EXPECT_NEAR(t[0][0].rms, std::sqrt(25.0 / 2.0), 1e-12);
   EXPECT_NEAR(t[0][0].p99, 5.0, 1e-12);

@@ -52,6 +52,10 @@ class ModelAlternatives {
       const double sign = set[i].kind == firmware::ContactKind::kMutual ? -1.0 : 1.0;
       p.force_N[site] += sign * f.template segment<3>(6 * i);
     }
+    typename Coupled::DofsR dnu;
+    coupled_->robot_accelerations(tau_R, dnu);
+    p.base_angular_accel_rad_s2 = dnu.template segment<3>(3);
+    for (int j = 0; j < kNR && j < kModelCheckMaxJoints; ++j) p.joint_accel_rad_s2[j] = dnu(6 + j);
     return p;
   }
 

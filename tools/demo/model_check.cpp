@@ -27,19 +27,28 @@ ModelCheckTable model_check_table(const ModelCheck& check, int model) {
       for (const ModelCheckTick& t : check.ticks) {
         if (t.state != st) continue;
         const ModelPrediction& m = t.model[model];
-        Eigen::Vector3d predicted, plant;
+        double e = 0.0, plant2 = 0.0;
         if (q < hal::kNumWrenchSites) {
-          predicted = m.force_N[q];
-          plant = t.plant.force_N[q];
-        } else {
+          e = (m.force_N[q] - t.plant.force_N[q]).norm();
+          plant2 = t.plant.force_N[q].squaredNorm();
+        } else if (q < hal::kNumWrenchSites + 2) {
           const int o = q == hal::kNumWrenchSites ? 0 : 3;
-          predicted = m.momentum_rate.segment<3>(o);
-          plant = t.plant.momentum_rate.segment<3>(o);
+          e = (m.momentum_rate.segment<3>(o) - t.plant.momentum_rate.segment<3>(o)).norm();
+          plant2 = t.plant.momentum_rate.segment<3>(o).squaredNorm();
+        } else if (q == hal::kNumWrenchSites + 2) {  // the joints' accelerations as one vector
+          for (int j = 0; j < t.joints; ++j) {
+            const double d = m.joint_accel_rad_s2[j] - t.plant.joint_accel_rad_s2[j];
+            e += d * d;
+            plant2 += t.plant.joint_accel_rad_s2[j] * t.plant.joint_accel_rad_s2[j];
+          }
+          e = std::sqrt(e);
+        } else {
+          e = (m.base_angular_accel_rad_s2 - t.plant.base_angular_accel_rad_s2).norm();
+          plant2 = t.plant.base_angular_accel_rad_s2.squaredNorm();
         }
-        const double e = (predicted - plant).norm();
         err.push_back(e);
         e2 += e * e;
-        p2 += plant.squaredNorm();
+        p2 += plant2;
       }
       ErrorStats& s = table[st - 1][q];
       s.ticks = static_cast<int>(err.size());
@@ -76,7 +85,9 @@ void print_model_check_legend() {
       "Each cell: the error's RMS and 99th percentile over the state's ticks, and the plant's RMS "
       "in brackets. Forces on the robot at each wrench site, world axes (the model's f* for the "
       "torque sent; a site that is none of its contacts counts as zero); dl and dk: the robot's "
-      "momentum rate, linear and angular about its CoM (the model's A tau + b_H + c).\n");
+      "momentum rate, linear and angular about its CoM (the model's A tau + b_H + c); dds: the "
+      "robot's joint accelerations as one vector, dw_B its base's angular acceleration (the "
+      "model's M^-1 (B tau + Q^T f* - h); the plant's velocity change over the step).\n");
 }
 
 bool write_model_check_csv(const ModelCheck& check, const std::string& path, int model) {
@@ -93,6 +104,13 @@ bool write_model_check_csv(const ModelCheck& check, const std::string& path, int
     for (const char* c : {"dl_x_N", "dl_y_N", "dl_z_N", "dk_x_Nm", "dk_y_Nm", "dk_z_Nm"})
       std::fprintf(f, ",%s_%s", c, w);
   }
+  for (const char* w : {"model", "plant"}) {
+    for (const char* ax : {"x", "y", "z"}) std::fprintf(f, ",dw_B_%s_rad_s2_%s", ax, w);
+  }
+  const int joints = check.ticks.empty() ? 0 : check.ticks.front().joints;
+  for (const char* w : {"model", "plant"}) {
+    for (int j = 0; j < joints; ++j) std::fprintf(f, ",dds_%d_rad_s2_%s", j, w);
+  }
   std::fprintf(f, "\n");
   for (const ModelCheckTick& t : check.ticks) {
     std::fprintf(f, "%.3f,%d", t.time_s, t.state);
@@ -103,6 +121,12 @@ bool write_model_check_csv(const ModelCheck& check, const std::string& path, int
     }
     for (const auto* v : {&t.model[model].momentum_rate, &t.plant.momentum_rate}) {
       for (int k = 0; k < 6; ++k) std::fprintf(f, ",%.4f", (*v)(k));
+    }
+    for (const auto* v : {&t.model[model], &t.plant}) {
+      for (int k = 0; k < 3; ++k) std::fprintf(f, ",%.4f", v->base_angular_accel_rad_s2(k));
+    }
+    for (const auto* v : {&t.model[model], &t.plant}) {
+      for (int j = 0; j < joints; ++j) std::fprintf(f, ",%.4f", v->joint_accel_rad_s2[j]);
     }
     std::fprintf(f, "\n");
   }

@@ -14,14 +14,19 @@
 namespace pact::demo {
 
 // One model's prediction on one tick: the force on the robot at each wrench site, world axes
-// (zero where the site is none of its contacts), and the robot's centroidal momentum rate
-// [N; N m], for the torque the controller sent.
+// (zero where the site is none of its contacts), the robot's centroidal momentum rate
+// [N; N m], its joint accelerations and its base's angular acceleration (world axes), for the
+// torque the controller sent.
+inline constexpr int kModelCheckMaxJoints = 32;
 struct ModelPrediction {
   ModelPrediction() {
     for (Eigen::Vector3d& f : force_N) f.setZero();  // Eigen leaves them unset
+    joint_accel_rad_s2.fill(0.0);
   }
   std::array<Eigen::Vector3d, hal::kNumWrenchSites> force_N;
   Eigen::Matrix<double, 6, 1> momentum_rate = Eigen::Matrix<double, 6, 1>::Zero();
+  std::array<double, kModelCheckMaxJoints> joint_accel_rad_s2;
+  Eigen::Vector3d base_angular_accel_rad_s2 = Eigen::Vector3d::Zero();
 };
 
 // The models the check compares: the controller's own, as its tick used it, and the scene's
@@ -36,8 +41,10 @@ struct ModelCheckTick {
   double time_s = 0.0;
   int state = 0;
   std::array<ModelPrediction, kModelCheckModels> model;
-  // The plant's: each site's sensor, fresh after the step, and the momentum's change over it.
+  // The plant's: each site's sensor, fresh after the step, and the momentum's, the joints' and
+  // the base's angular velocity's change over it.
   ModelPrediction plant;
+  int joints = 0;  // of joint_accel_rad_s2
 };
 
 struct ModelCheck {
@@ -51,9 +58,10 @@ struct ErrorStats {
   int ticks = 0;
 };
 
-inline constexpr int kModelCheckQuantities = hal::kNumWrenchSites + 2;
+inline constexpr int kModelCheckQuantities = hal::kNumWrenchSites + 4;
 inline constexpr std::array<const char*, kModelCheckQuantities> kModelCheckNames = {
-    "l_hand N", "r_hand N", "l_sole N", "r_sole N", "l_thigh N", "r_thigh N", "dl N", "dk Nm"};
+    "l_hand N",  "r_hand N", "l_sole N", "r_sole N",    "l_thigh N",
+    "r_thigh N", "dl N",     "dk Nm",    "dds rad/s^2", "dw_B rad/s^2"};
 
 // [state 1..4][quantity]
 using ModelCheckTable = std::array<std::array<ErrorStats, kModelCheckQuantities>, 4>;

@@ -261,6 +261,11 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
       }
       for (int k = 0; k < 6; ++k) check.model[0].momentum_rate(k) = status.chi_rate_model[k];
       momentum_before = plant.centroidal_momentum(sim::Agent::kRobot);
+      check.joints = std::min(kN, kModelCheckMaxJoints);
+      for (int j = 0; j < check.joints; ++j)
+        check.plant.joint_accel_rad_s2[j] = plant.joint_velocity_rad_s(sim::Agent::kRobot, j);
+      check.plant.base_angular_accel_rad_s2 =
+          plant.base_velocity(sim::Agent::kRobot).tail<3>();  // a velocity until the step's end
     }
     if (ReplayLog* log = o.replay_log) {
       log->joints = kN;
@@ -355,7 +360,23 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         check.plant.force_N[site] = plant.frame_pose(sim::Agent::kRobot, sites[site]).linear() *
                                     Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
       }
+      const double h = pc.period_s;
+      for (int j = 0; j < check.joints; ++j) {
+        check.plant.joint_accel_rad_s2[j] = (plant.joint_velocity_rad_s(sim::Agent::kRobot, j) -
+                                             check.plant.joint_accel_rad_s2[j]) /
+                                            h;
+      }
+      check.plant.base_angular_accel_rad_s2 = (plant.base_velocity(sim::Agent::kRobot).tail<3>() -
+                                               check.plant.base_angular_accel_rad_s2) /
+                                              h;
       if (check.state != 0) {
+        // The controller's accelerations: its own contact model on its own tick, as the
+        // status carries its wrenches and momentum rate but not its accelerations.
+        const ModelPrediction own =
+            alternatives->predict(*controller, cc.contact_model, sensors->robot, sensors->partner,
+                                  status.torque_command_Nm, pc.period_s);
+        check.model[0].joint_accel_rad_s2 = own.joint_accel_rad_s2;
+        check.model[0].base_angular_accel_rad_s2 = own.base_angular_accel_rad_s2;
         check.model[1] =
             alternatives->predict(*controller, compliant_scene, sensors->robot, sensors->partner,
                                   status.torque_command_Nm, pc.period_s);

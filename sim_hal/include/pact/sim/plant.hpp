@@ -81,6 +81,9 @@ class Plant {
   ContactSummary contacts(Agent a) const noexcept;
   // Motor torque each board applied in the last step, N m.
   double applied_torque_Nm(Agent a, int joint) const noexcept;
+  // A joint's velocity now (the child body's angular velocity relative to its parent's about
+  // the joint axis, as the encoders are made), rad/s; 0 for an unknown joint.
+  double joint_velocity_rad_s(Agent a, int joint) const noexcept;
   // The agent's centroidal momentum, [linear; angular about its CoM], world axes (kg m/s, kg
   // m^2/s), and the wrench sensor's last sample before any delay (sensor frame), for checking
   // a model against the plant.

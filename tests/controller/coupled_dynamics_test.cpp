@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <random>
 
 #include "control/coupled_dynamics.hpp"
+#include "control/end_stops.hpp"
 #include "control/momentum_task.hpp"
 #include "control/partner_aware_law.hpp"
 #include "pact_icub_algorithms.hpp"
@@ -318,6 +320,86 @@ TEST_F(CompliantContactsTest, WrenchesEqualTheSoftKktSolve) {
     Model::solve_mass_matrix(R_.d, dnu_R.data());
     const Vector6 rate = R_.d.centroidal_matrix * dnu_R + R_.d.centroidal_bias;
     EXPECT_LT((A * tau_R + b_H + c - rate).norm(), 1e-8 * (1.0 + rate.norm()));
+  }
+}
+
+// Which joints are on a stop: within the tolerance of either, or past it.
+TEST(EndStops, AJointWithinTheToleranceOfAStopIsOnIt) {
+  struct Sample {
+    double position_rad;
+  };
+  std::array<Sample, kN> joints{};
+  for (int j = 0; j < kN; ++j) {
+    const auto& l = Model::kJointLimits[j];
+    joints[j].position_rad = 0.5 * (l.lower_rad + l.upper_rad);
+  }
+  const pact::firmware::EndStopModel stops{};
+  const int lo = static_cast<int>(Model::Joint::r_elbow),
+            hi = static_cast<int>(Model::Joint::l_knee);
+  const int past = static_cast<int>(Model::Joint::torso_yaw),
+            near = static_cast<int>(Model::Joint::l_elbow);
+  joints[lo].position_rad = Model::kJointLimits[lo].lower_rad + 0.9 * stops.tolerance_rad;
+  joints[hi].position_rad = Model::kJointLimits[hi].upper_rad - 0.9 * stops.tolerance_rad;
+  joints[past].position_rad = Model::kJointLimits[past].upper_rad + 0.01;
+  joints[near].position_rad = Model::kJointLimits[near].lower_rad + 1.1 * stops.tolerance_rad;
+  EXPECT_EQ(pact::firmware::joints_on_stops<Model>(joints, stops),
+            (1u << lo) | (1u << hi) | (1u << past));
+}
+
+// A joint held on its stop (end_stops.hpp: a lock inertia on M's diagonal) against the dense
+// KKT solve with the stop as one more constraint row, ddq_j = 0: the penalty's error falls as
+// 1 / a, and minus a ddq_j is the stop's reaction, the KKT's multiplier of that row.
+TEST_F(CoupledDynamicsTest, AJointHeldOnItsStopIsTheKktsLockedJoint) {
+  for (int n = 0; n < 10; ++n) {
+    randomize(H_);
+    randomize(R_);
+    const ContactSet contacts = contact_set(1);  // on the feet
+    make_consistent(contacts);
+    const int j =
+        static_cast<int>(n % 2 == 0 ? Model::Joint::l_shoulder_pitch : Model::Joint::r_hip_pitch);
+    const Joints tau_H = random_torque(20.0), tau_R = random_torque(20.0);
+
+    // The KKT system of kkt() with the row e_j^T dV_R = 0 appended.
+    const int nv = 2 * kNv;
+    coupled_.update(contacts, H_.d, R_.d);
+    const int m = coupled_.rows() + 1;
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(m, nv);
+    Q.topRows(m - 1) << coupled_.QH(), coupled_.QR();
+    Q(m - 1, kNv + 6 + j) = 1.0;
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nv + m, nv + m);
+    K.block(0, 0, kNv, kNv) = H_.d.mass_matrix;
+    K.block(kNv, kNv, kNv, kNv) = R_.d.mass_matrix;
+    K.block(0, nv, nv, m) = -Q.transpose();
+    K.block(nv, 0, m, nv) = Q;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv + m);
+    rhs.head(kNv) = -H_.d.bias_forces;
+    rhs.segment(6, kN) += tau_H;
+    rhs.segment(kNv, kNv) = -R_.d.bias_forces;
+    rhs.segment(kNv + 6, kN) += tau_R;
+    rhs.segment(nv, m - 1) = -coupled_.dQV();
+    const Eigen::VectorXd x = K.fullPivLu().solve(rhs);
+    const Dofs dnu_ref = x.segment<kNv>(kNv);
+    const double reaction_ref = x(nv + m - 1);
+
+    double error[2] = {0.0, 0.0};
+    const double lock[2] = {1e3, 1e6};
+    for (int k = 0; k < 2; ++k) {
+      pact::firmware::EndStopModel stops;
+      stops.lock_inertia_kg_m2 = lock[k];
+      Model::Data held = R_.d;
+      pact::firmware::hold_joints_on_stops<Model>(1u << j, stops, held);
+      Model::factorize_mass_matrix(held);
+      coupled_.update(contacts, H_.d, held);
+      coupled_.set_partner_torques(tau_H);
+      Dofs dnu;
+      coupled_.robot_accelerations(tau_R, dnu);
+      error[k] = (dnu - dnu_ref).norm() / (1.0 + dnu_ref.norm());
+      EXPECT_LT(std::abs(-lock[k] * dnu(6 + j) - reaction_ref),
+                1e-2 * (1.0 + std::abs(reaction_ref)) * (1e3 / lock[k]))
+          << "the stop's reaction, lock " << lock[k];
+    }
+    EXPECT_LT(error[1], 1e-7);
+    EXPECT_LT(error[1], 1e-2 * error[0]) << "the penalty converges as 1 / a";
   }
 }
 

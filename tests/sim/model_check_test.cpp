@@ -10,7 +10,7 @@
 
 namespace {
 
-// The model check of the default experiment's first duration_s (seated).
+// The model check of the default experiment's first duration_s.
 pact::demo::ModelCheck seated_check(double duration_s) {
   pact::demo::RunOptions o;
   o.duration_s = duration_s;
@@ -68,6 +68,20 @@ TEST(ModelCheck, SeatedTheModelPredictsEveryContactForce) {
     EXPECT_LT(mine[0][static_cast<int>(s)].rms, 0.03 * weight_N) << "site " << static_cast<int>(s);
     EXPECT_GT(note[0][static_cast<int>(s)].rms, 0.03 * weight_N) << "site " << static_cast<int>(s);
   }
+}
+
+// Leaning (state 2), the robot's shoulders and then its hips rest on their stops, and the model
+// that holds them there (end_stops.hpp) predicts the momentum rate and the joint accelerations
+// better than the controller's, which leaves them free, on the same ticks: by a third and more
+// than half (measured 48 -> 32 N RMS and 1709 -> 713 rad/s^2 at the 99th percentile).
+TEST(ModelCheck, LeaningTheJointsOnTheirStopsAreHeldByTheirStops) {
+  const pact::demo::ModelCheck check = seated_check(4.0);
+  const pact::demo::ModelCheckTable free = pact::demo::model_check_table(check, 0);
+  const pact::demo::ModelCheckTable held = pact::demo::model_check_table(check, 3);
+  constexpr int kLinearRate = pact::hal::kNumWrenchSites, kJointAccel = kLinearRate + 2;
+  ASSERT_GT(free[1][kLinearRate].ticks, 500) << "state 2 reached";
+  EXPECT_LT(held[1][kLinearRate].rms, 0.8 * free[1][kLinearRate].rms);
+  EXPECT_LT(held[1][kJointAccel].p99, 0.6 * free[1][kJointAccel].p99);
 }
 
 TEST(ModelCheck, TheTableGivesEachStateReached) {

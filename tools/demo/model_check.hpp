@@ -31,11 +31,12 @@ struct ModelPrediction {
 
 // The models the check compares: the controller's own, as its tick used it, and the scene's
 // contacts modelled other ways on the same tick (model_alternatives.hpp).
-inline constexpr int kModelCheckModels = 3;
+inline constexpr int kModelCheckModels = 4;
 inline constexpr std::array<const char*, kModelCheckModels> kModelCheckModelNames = {
     "the controller's model (compliant grips; rigid soles and thighs, the feet too when seated)",
     "every contact compliant (soles and thighs with the bench's contact material)",
-    "rigid contacts, seated on the thighs alone (the design note's)"};
+    "rigid contacts, seated on the thighs alone (the design note's)",
+    "the controller's model, and the robot's joints on their stops held (end_stops.hpp)"};
 
 struct ModelCheckTick {
   double time_s = 0.0;

@@ -217,6 +217,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   compliant_scene.point_stiffness_N_m = pc.contact.stiffness_N_m;
   compliant_scene.point_damping_N_s_m = pc.contact.damping_N_s_m;
   const firmware::ContactModel design_note = firmware::ContactModel::design_note();
+  const firmware::EndStopModel robot_stops_held{};
 
   RunSummary summary;
   summary.hand_pull_threshold_N = cc.sit_to_stand.hand_pull_threshold_N;
@@ -383,6 +384,9 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         check.model[2] =
             alternatives->predict(*controller, design_note, sensors->robot, sensors->partner,
                                   status.torque_command_Nm, pc.period_s);
+        check.model[3] =
+            alternatives->predict(*controller, cc.contact_model, sensors->robot, sensors->partner,
+                                  status.torque_command_Nm, pc.period_s, &robot_stops_held);
       }
       check.plant.momentum_rate =
           (plant.centroidal_momentum(sim::Agent::kRobot) - momentum_before) / pc.period_s;

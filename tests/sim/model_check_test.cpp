@@ -48,8 +48,9 @@ TEST(ModelCheck, BothSidesOfTheCheckObeyNewtonSeated) {
 
 // Seated, the controller's model of the scene predicts every contact force the robot's sensors
 // read within issue 23's targets: the hands within 5 N RMS, the soles and thighs within 3 % of
-// the robot's weight. The design note's model, on the same ticks, misses those of the soles and
-// thighs (it has no feet seated).
+// the robot's weight, and before the partner's pull the momentum rate within 5 % of it. The
+// design note's model, on the same ticks, misses those of the soles and thighs (it has no feet
+// seated).
 TEST(ModelCheck, SeatedTheModelPredictsEveryContactForce) {
   const pact::demo::ModelCheck check = seated_check(2.0);
   pact::demo::ModelCheck seated;
@@ -68,6 +69,7 @@ TEST(ModelCheck, SeatedTheModelPredictsEveryContactForce) {
     EXPECT_LT(mine[0][static_cast<int>(s)].rms, 0.03 * weight_N) << "site " << static_cast<int>(s);
     EXPECT_GT(note[0][static_cast<int>(s)].rms, 0.03 * weight_N) << "site " << static_cast<int>(s);
   }
+  EXPECT_LT(mine[0][pact::hal::kNumWrenchSites].rms, 0.05 * weight_N) << "the momentum rate";
 }
 
 // Leaning (state 2), the robot's shoulders and then its hips rest on their stops, and the model

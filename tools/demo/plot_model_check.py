@@ -17,6 +17,7 @@ PANELS = [
     ("l_sole_fz", "_N", "left sole, world z force (N)"),
     ("dl_x_N", "", "momentum rate, linear x (N)"),
     ("dk_y_Nm", "", "momentum rate, angular y (N m)"),
+    ("dds_9_rad_s2", "", "right shoulder yaw, acceleration (rad/s^2)"),
 ]
 STATE_NAMES = {1: "1 seated", 2: "2 leaning", 3: "3 rising", 4: "4 standing", 0: "safe state"}
 

@@ -201,6 +201,18 @@ class CoupledDynamics {
     dnu -= uR_;
   }
 
+  // H's accelerations for tau_H and tau_R: dnu_H = M_H^-1 (B_H tau_H + Q_H^T f* - h_H) (mixed),
+  // with f* at tau_H (not the torques of set_partner_torques).
+  void partner_accelerations(const JointsH& tau_H, const JointsR& tau_R,
+                             Eigen::Matrix<double, kNvH, 1>& dnu) const noexcept {
+    RowsVector f;
+    contact_wrenches(tau_H, tau_R, f);
+    dnu.noalias() = QH_.transpose() * f;
+    dnu.template tail<kNH>() += tau_H;
+    ModelH::solve_mass_matrix(*dH_, dnu.data());
+    dnu -= uH_;
+  }
+
   // G1 = -Gamma^-1 Q_H M_H^-1 B_H and G2 = -Gamma^-1 Q_R M_R^-1 B_R, explicitly: one mass
   // matrix solve per joint and 46 Gamma solves, so for tests and tools, not for the tick.
   void explicit_gains(RowsBy<kNH>& G1, RowsBy<kNR>& G2) const noexcept {

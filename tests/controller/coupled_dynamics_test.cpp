@@ -310,6 +310,11 @@ TEST_F(CompliantContactsTest, WrenchesEqualTheSoftKktSolve) {
     const Dofs dnu_ref = sol.dV.segment<kNv>(kNv);
     EXPECT_LT((dnu - dnu_ref).norm(), 1e-8 * (1.0 + dnu_ref.norm()))
         << (seated ? "seated" : "on the feet");
+    Dofs dnu_H;
+    coupled_.partner_accelerations(tau_H, tau_R, dnu_H);
+    const Dofs dnu_H_ref = sol.dV.head<kNv>();
+    EXPECT_LT((dnu_H - dnu_H_ref).norm(), 1e-8 * (1.0 + dnu_H_ref.norm()))
+        << (seated ? "seated" : "on the feet");
 
     // The momentum task sees the same wrenches: its rate is the wrenches' plus gravity.
     Eigen::Matrix<double, 6, kN> A;

@@ -44,6 +44,19 @@ TEST(ModelCheck, BothSidesOfTheCheckObeyNewtonSeated) {
   // on a foot without a sensor site's share of it: a newton or two.
   EXPECT_LT(std::sqrt(plant_e2 / n), 0.01 * weight_N);
   EXPECT_LT(std::sqrt(model_e2 / n), 1e-6 * weight_N);
+  // The partner's hands, held by the bar, are nearly still seated (their second differences
+  // read 0.5 m/s^2 RMS), where the model has them accelerating apart: its error is over ten
+  // times the plant's motion (docs/simulation.md says why).
+  double plant_hands2 = 0.0, model_hands_e2 = 0.0;
+  for (const pact::demo::ModelCheckTick& t : check.ticks) {
+    if (t.time_s < 0.3) continue;
+    for (int h = 0; h < 2; ++h) {
+      plant_hands2 += t.plant.partner_hand_accel_m_s2[h].squaredNorm();
+      model_hands_e2 += (t.model[0].partner_hand_accel_m_s2[h] - t.plant.partner_hand_accel_m_s2[h])
+                            .squaredNorm();
+    }
+  }
+  EXPECT_LT(std::sqrt(plant_hands2 / n), 0.1 * std::sqrt(model_hands_e2 / n));
 }
 
 // Seated, the controller's model of the scene predicts every contact force the robot's sensors

@@ -74,6 +74,16 @@ class ModelAlternatives {
     coupled_->robot_accelerations(tau_R, dnu);
     p.base_angular_accel_rad_s2 = dnu.template segment<3>(3);
     for (int j = 0; j < kNR && j < kModelCheckMaxJoints; ++j) p.joint_accel_rad_s2[j] = dnu(6 + j);
+    // A hand's acceleration is J dnu + dJ nu, the Jacobian's and the bias's linear rows.
+    Eigen::Matrix<double, ModelH::kNumDofs, 1> dnu_H;
+    coupled_->partner_accelerations(tau_H, tau_R, dnu_H);
+    using FH = typename ModelH::FrameId;
+    const FH hands[2] = {FH::l_hand_contact, FH::r_hand_contact};
+    for (int h = 0; h < 2; ++h) {
+      const auto slot = static_cast<std::size_t>(hands[h]);
+      p.partner_hand_accel_m_s2[h] = dH->frame_jacobian[slot].template topRows<3>() * dnu_H +
+                                     dH->frame_bias[slot].template head<3>();
+    }
     return p;
   }
 

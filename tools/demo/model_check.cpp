@@ -42,9 +42,15 @@ ModelCheckTable model_check_table(const ModelCheck& check, int model) {
             plant2 += t.plant.joint_accel_rad_s2[j] * t.plant.joint_accel_rad_s2[j];
           }
           e = std::sqrt(e);
-        } else {
+        } else if (q == hal::kNumWrenchSites + 3) {
           e = (m.base_angular_accel_rad_s2 - t.plant.base_angular_accel_rad_s2).norm();
           plant2 = t.plant.base_angular_accel_rad_s2.squaredNorm();
+        } else {  // the partner's two hands as one vector
+          for (int h = 0; h < 2; ++h) {
+            e += (m.partner_hand_accel_m_s2[h] - t.plant.partner_hand_accel_m_s2[h]).squaredNorm();
+            plant2 += t.plant.partner_hand_accel_m_s2[h].squaredNorm();
+          }
+          e = std::sqrt(e);
         }
         err.push_back(e);
         e2 += e * e;
@@ -87,7 +93,9 @@ void print_model_check_legend() {
       "torque sent; a site that is none of its contacts counts as zero); dl and dk: the robot's "
       "momentum rate, linear and angular about its CoM (the model's A tau + b_H + c); dds: the "
       "robot's joint accelerations as one vector, dw_B its base's angular acceleration (the "
-      "model's M^-1 (B tau + Q^T f* - h); the plant's velocity change over the step).\n");
+      "model's M^-1 (B tau + Q^T f* - h); the plant's velocity change over the step); H hands: the "
+      "partner's two hands' accelerations as one vector (the plant's: second differences of "
+      "their positions).\n");
 }
 
 bool write_model_check_csv(const ModelCheck& check, const std::string& path, int model) {
@@ -107,6 +115,11 @@ bool write_model_check_csv(const ModelCheck& check, const std::string& path, int
   for (const char* w : {"model", "plant"}) {
     for (const char* ax : {"x", "y", "z"}) std::fprintf(f, ",dw_B_%s_rad_s2_%s", ax, w);
   }
+  for (const char* w : {"model", "plant"}) {
+    for (const char* hand : {"l", "r"}) {
+      for (const char* ax : {"x", "y", "z"}) std::fprintf(f, ",H_%s_hand_a%s_m_s2_%s", hand, ax, w);
+    }
+  }
   const int joints = check.ticks.empty() ? 0 : check.ticks.front().joints;
   for (const char* w : {"model", "plant"}) {
     for (int j = 0; j < joints; ++j) std::fprintf(f, ",dds_%d_rad_s2_%s", j, w);
@@ -124,6 +137,11 @@ bool write_model_check_csv(const ModelCheck& check, const std::string& path, int
     }
     for (const auto* v : {&t.model[model], &t.plant}) {
       for (int k = 0; k < 3; ++k) std::fprintf(f, ",%.4f", v->base_angular_accel_rad_s2(k));
+    }
+    for (const auto* v : {&t.model[model], &t.plant}) {
+      for (const Eigen::Vector3d& a : v->partner_hand_accel_m_s2) {
+        for (int k = 0; k < 3; ++k) std::fprintf(f, ",%.4f", a(k));
+      }
     }
     for (const auto* v : {&t.model[model], &t.plant}) {
       for (int j = 0; j < joints; ++j) std::fprintf(f, ",%.4f", v->joint_accel_rad_s2[j]);

@@ -16,7 +16,7 @@ namespace pact::demo {
 // One model's prediction on one tick: the force on the robot at each wrench site, world axes
 // (zero where the site is none of its contacts), the robot's centroidal momentum rate
 // [N; N m], its joint accelerations and its base's angular acceleration (world axes), for the
-// torque the controller sent.
+// torque the controller sent, and the partner's hands' accelerations.
 inline constexpr int kModelCheckMaxJoints = 32;
 struct ModelPrediction {
   ModelPrediction() {
@@ -27,6 +27,9 @@ struct ModelPrediction {
   Eigen::Matrix<double, 6, 1> momentum_rate = Eigen::Matrix<double, 6, 1>::Zero();
   std::array<double, kModelCheckMaxJoints> joint_accel_rad_s2;
   Eigen::Vector3d base_angular_accel_rad_s2 = Eigen::Vector3d::Zero();
+  // The partner's hands (l_hand_contact, r_hand_contact frames' origins), world axes.
+  std::array<Eigen::Vector3d, 2> partner_hand_accel_m_s2{Eigen::Vector3d::Zero(),
+                                                         Eigen::Vector3d::Zero()};
 };
 
 // The models the check compares: the controller's own, as its tick used it, and the scene's
@@ -59,10 +62,10 @@ struct ErrorStats {
   int ticks = 0;
 };
 
-inline constexpr int kModelCheckQuantities = hal::kNumWrenchSites + 4;
+inline constexpr int kModelCheckQuantities = hal::kNumWrenchSites + 5;
 inline constexpr std::array<const char*, kModelCheckQuantities> kModelCheckNames = {
-    "l_hand N",  "r_hand N", "l_sole N", "r_sole N",    "l_thigh N",
-    "r_thigh N", "dl N",     "dk Nm",    "dds rad/s^2", "dw_B rad/s^2"};
+    "l_hand N", "r_hand N", "l_sole N",    "r_sole N",     "l_thigh N",    "r_thigh N",
+    "dl N",     "dk Nm",    "dds rad/s^2", "dw_B rad/s^2", "H hands m/s^2"};
 
 // [state 1..4][quantity]
 using ModelCheckTable = std::array<std::array<ErrorStats, kModelCheckQuantities>, 4>;

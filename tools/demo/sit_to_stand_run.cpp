@@ -218,6 +218,10 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   compliant_scene.point_damping_N_s_m = pc.contact.damping_N_s_m;
   const firmware::ContactModel design_note = firmware::ContactModel::design_note();
   const firmware::EndStopModel robot_stops_held{};
+  // The partner's hand frames and their positions a tick ago and now, for the model check.
+  const int kPartnerHands[2] = {static_cast<int>(Model::FrameId::l_hand_contact),
+                                static_cast<int>(Model::FrameId::r_hand_contact)};
+  std::array<std::array<Eigen::Vector3d, 2>, 2> partner_hand_m{};
 
   RunSummary summary;
   summary.hand_pull_threshold_N = cc.sit_to_stand.hand_pull_threshold_N;
@@ -267,6 +271,11 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         check.plant.joint_accel_rad_s2[j] = plant.joint_velocity_rad_s(sim::Agent::kRobot, j);
       check.plant.base_angular_accel_rad_s2 =
           plant.base_velocity(sim::Agent::kRobot).tail<3>();  // a velocity until the step's end
+      for (int hand = 0; hand < 2; ++hand) {
+        partner_hand_m[hand][0] = partner_hand_m[hand][1];
+        partner_hand_m[hand][1] =
+            plant.frame_pose(sim::Agent::kPartner, kPartnerHands[hand]).translation();
+      }
     }
     if (ReplayLog* log = o.replay_log) {
       log->joints = kN;
@@ -370,6 +379,17 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
       check.plant.base_angular_accel_rad_s2 = (plant.base_velocity(sim::Agent::kRobot).tail<3>() -
                                                check.plant.base_angular_accel_rad_s2) /
                                               h;
+      // The hands' acceleration at the step's start: the second difference of their positions
+      // before the last step, now and after this one (zero on the first tick).
+      for (int hand = 0; hand < 2; ++hand) {
+        const Eigen::Vector3d after =
+            plant.frame_pose(sim::Agent::kPartner, kPartnerHands[hand]).translation();
+        check.plant.partner_hand_accel_m_s2[hand] =
+            k == 0
+                ? Eigen::Vector3d::Zero()
+                : Eigen::Vector3d(
+                      (after - 2.0 * partner_hand_m[hand][1] + partner_hand_m[hand][0]) / (h * h));
+      }
       if (check.state != 0) {
         // The controller's accelerations: its own contact model on its own tick, as the
         // status carries its wrenches and momentum rate but not its accelerations.
@@ -378,6 +398,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
                                   status.torque_command_Nm, pc.period_s);
         check.model[0].joint_accel_rad_s2 = own.joint_accel_rad_s2;
         check.model[0].base_angular_accel_rad_s2 = own.base_angular_accel_rad_s2;
+        check.model[0].partner_hand_accel_m_s2 = own.partner_hand_accel_m_s2;
         check.model[1] =
             alternatives->predict(*controller, compliant_scene, sensors->robot, sensors->partner,
                                   status.torque_command_Nm, pc.period_s);

@@ -69,14 +69,15 @@ class CoupledDynamics {
   static constexpr double kRigidGive = 1e3;  // kg, kg m^2
 
   // After both agents' kinematics and dynamics (frames, Jacobians, dJ*nu, M factorized, h). A known
-  // generalized force on R (e.g. a measured wrench not modelled as a contact) may be given.
+  // generalized force on R or on H (a measured wrench not modelled as a contact) may be given.
   // Contacts with a valid sensor reading start from it (add_compliance): their compliant axes
   // give over the tick, E = (K h^2 + C h)^-1 on Gamma's diagonal, and their rigid axes get the
   // slight give kRigidGive, which fixes what the rigid rows leave undetermined to the reading.
   // Without readings every contact is rigid, as in the design note.
   void update(const ContactSet& contacts, const typename ModelH::Data& dH,
               const typename ModelR::Data& dR, const DofsR* robot_known_force = nullptr,
-              const ContactReadings* readings = nullptr) noexcept {
+              const ContactReadings* readings = nullptr,
+              const Eigen::Matrix<double, kNvH, 1>* partner_known_force = nullptr) noexcept {
     dH_ = &dH;
     dR_ = &dR;
     contacts_ = contacts;
@@ -113,6 +114,7 @@ class CoupledDynamics {
 
     // M_a^-1 h_a (R's h less any known force), then G3 = Gamma^-1 (Q M^-1 h - dQ V).
     uH_ = dH.bias_forces;
+    if (partner_known_force != nullptr) uH_ -= *partner_known_force;
     ModelH::solve_mass_matrix(dH, uH_.data());
     uR_ = dR.bias_forces;
     if (robot_known_force != nullptr) uR_ -= *robot_known_force;

@@ -69,4 +69,31 @@ void read_contacts(const ContactSet& set, const hal::AgentSensors<kJoints>& robo
   }
 }
 
+// The bar's share of the partner's hand forces, as a known generalized force on the partner.
+// The model pairs each partner hand with a robot hand (a mutual contact, one wrench f: what R
+// applies on H), which routes the bar's load from one hand to the other as if nothing were
+// between them; in the scene one bar holds all four hands and carries a share of each, so the
+// force on a partner hand is not minus its paired robot hand's. Their readings' sum, w_H + w_R
+// (both on the agent, world axes, moments about the shared contact origin), is what the pair
+// misses; J_H^T (w_H + w_R) over the mutual contacts with both readings valid. `readings` are
+// read_contacts' of `set` (the robot's side).
+template <typename ModelH, int kJoints>
+Eigen::Matrix<double, ModelH::kNumDofs, 1> bar_share_on_partner(
+    const ContactSet& set, const hal::AgentSensors<kJoints>& partner,
+    const typename ModelH::Data& dH, const ContactReadings& readings) noexcept {
+  Eigen::Matrix<double, ModelH::kNumDofs, 1> f = Eigen::Matrix<double, ModelH::kNumDofs, 1>::Zero();
+  for (int i = 0; i < set.count(); ++i) {
+    if (set[i].kind != ContactKind::kMutual || !readings.valid[i]) continue;
+    const int site = wrench_site_of<ModelH>(set[i].partner_frame);
+    if (site < 0 || !partner.wrenches[site].valid) continue;
+    const hal::WrenchSample& w = partner.wrenches[site];
+    const Eigen::Matrix3d& R = dH.frame_rotation[set[i].partner_frame];
+    Eigen::Matrix<double, 6, 1> missed = readings.wrench_on_robot[i];
+    missed.template head<3>() += R * Eigen::Vector3d(w.wrench[0], w.wrench[1], w.wrench[2]);
+    missed.template tail<3>() += R * Eigen::Vector3d(w.wrench[3], w.wrench[4], w.wrench[5]);
+    f.noalias() += dH.frame_jacobian[set[i].partner_frame].transpose() * missed;
+  }
+  return f;
+}
+
 }  // namespace pact::firmware

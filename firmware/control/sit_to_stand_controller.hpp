@@ -189,6 +189,7 @@ class SitToStandController {
   ContactSet grasps_;    // the mutual contacts made at init, rigid
   ContactSet contacts_;  // the scene_contacts of config_.contact_model
   ContactReadings readings_;
+  Eigen::Matrix<double, ModelH::kNumDofs, 1> bar_share_;  // bar_share_on_partner, this tick
   RobotContacts robot_contacts_ = RobotContacts::kUpperLegs;
   MinJerk<kNR> posture_reference_;
   JointsR kp_, torque_limit_;

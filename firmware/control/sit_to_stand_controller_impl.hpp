@@ -111,7 +111,12 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
     coupled_.update(own, dH_, dR_, &known, from_sensors ? &readings_ : nullptr);
   } else {
     read_contacts<ModelR>(contacts_, s.robot, dR_, config_.period_s, readings_);
-    coupled_.update(contacts_, dH_, dR_, nullptr, from_sensors ? &readings_ : nullptr);
+    // The bar's share of the partner's hand forces (bar_share_on_partner), from both agents'
+    // hand readings: with it the partner's arms are carried as the bar carries them.
+    if (from_sensors)
+      bar_share_ = bar_share_on_partner<ModelH>(contacts_, s.partner, dH_, readings_);
+    coupled_.update(contacts_, dH_, dR_, nullptr, from_sensors ? &readings_ : nullptr,
+                    from_sensors ? &bar_share_ : nullptr);
   }
   Eigen::Matrix<double, 6, kNR> A;
   Vector6 b_H, c;

@@ -44,19 +44,6 @@ TEST(ModelCheck, BothSidesOfTheCheckObeyNewtonSeated) {
   // on a foot without a sensor site's share of it: a newton or two.
   EXPECT_LT(std::sqrt(plant_e2 / n), 0.01 * weight_N);
   EXPECT_LT(std::sqrt(model_e2 / n), 1e-6 * weight_N);
-  // The partner's hands, held by the bar, are nearly still seated (their second differences
-  // read 0.5 m/s^2 RMS), where the model has them accelerating apart: its error is over ten
-  // times the plant's motion (docs/simulation.md says why).
-  double plant_hands2 = 0.0, model_hands_e2 = 0.0;
-  for (const pact::demo::ModelCheckTick& t : check.ticks) {
-    if (t.time_s < 0.3) continue;
-    for (int h = 0; h < 2; ++h) {
-      plant_hands2 += t.plant.partner_hand_accel_m_s2[h].squaredNorm();
-      model_hands_e2 += (t.model[0].partner_hand_accel_m_s2[h] - t.plant.partner_hand_accel_m_s2[h])
-                            .squaredNorm();
-    }
-  }
-  EXPECT_LT(std::sqrt(plant_hands2 / n), 0.1 * std::sqrt(model_hands_e2 / n));
 }
 
 // Seated, the controller's model of the scene predicts every contact force the robot's sensors
@@ -83,19 +70,26 @@ TEST(ModelCheck, SeatedTheModelPredictsEveryContactForce) {
     EXPECT_GT(note[0][static_cast<int>(s)].rms, 0.03 * weight_N) << "site " << static_cast<int>(s);
   }
   EXPECT_LT(mine[0][pact::hal::kNumWrenchSites].rms, 0.05 * weight_N) << "the momentum rate";
+  // The partner's hands, which the bar carries: with the bar's share of their forces from the
+  // readings the model has them nearly still, as they are (0.24 m/s^2 RMS error, the plant's
+  // 0.30); with the hand pairs alone it has them accelerating apart (11.7 m/s^2).
+  constexpr int kPartnerHands = pact::hal::kNumWrenchSites + 4;
+  const pact::demo::ModelCheckTable pairs = pact::demo::model_check_table(seated, 4);
+  EXPECT_LT(mine[0][kPartnerHands].rms, 1.0);
+  EXPECT_GT(pairs[0][kPartnerHands].rms, 5.0);
 }
 
 // Leaning (state 2), the robot's shoulders and then its hips rest on their stops, and the model
 // that holds them there (end_stops.hpp) predicts the momentum rate and the joint accelerations
-// better than the controller's, which leaves them free, on the same ticks: by a third and more
-// than half (measured 48 -> 32 N RMS and 1709 -> 713 rad/s^2 at the 99th percentile).
+// better than the controller's, which leaves them free, on the same ticks: each by more than
+// half (measured 42 -> 21 N RMS, and 1777 -> 585 rad/s^2 at the 99th percentile).
 TEST(ModelCheck, LeaningTheJointsOnTheirStopsAreHeldByTheirStops) {
   const pact::demo::ModelCheck check = seated_check(4.0);
   const pact::demo::ModelCheckTable free = pact::demo::model_check_table(check, 0);
   const pact::demo::ModelCheckTable held = pact::demo::model_check_table(check, 3);
   constexpr int kLinearRate = pact::hal::kNumWrenchSites, kJointAccel = kLinearRate + 2;
   ASSERT_GT(free[1][kLinearRate].ticks, 500) << "state 2 reached";
-  EXPECT_LT(held[1][kLinearRate].rms, 0.8 * free[1][kLinearRate].rms);
+  EXPECT_LT(held[1][kLinearRate].rms, 0.7 * free[1][kLinearRate].rms);
   EXPECT_LT(held[1][kJointAccel].p99, 0.6 * free[1][kJointAccel].p99);
 }
 

@@ -24,14 +24,16 @@ class ModelAlternatives {
   // The scene's contacts in the controller's current state (Controller::scene_contacts),
   // with the compliances and the seated feet of m.
   // With robot_stops (partner_stops), that agent's joints on their stops are held as it says
-  // (end_stops.hpp), on the mass matrix made again from the controller's Data.
+  // (end_stops.hpp), on the mass matrix made again from the controller's Data. Without
+  // bar_share_from_readings, the partner's hands take minus the robot's (the pairs alone).
   template <typename Controller>
   ModelPrediction predict(const Controller& c, const firmware::ContactModel& m,
                           const hal::AgentSensors<kNR>& robot,
                           const hal::AgentSensors<kNH>& partner,
                           const std::array<double, 32>& torque_sent_Nm, double period_s,
                           const firmware::EndStopModel* robot_stops = nullptr,
-                          const firmware::EndStopModel* partner_stops = nullptr) {
+                          const firmware::EndStopModel* partner_stops = nullptr,
+                          bool bar_share_from_readings = true) {
     const typename ModelR::Data* dR = &c.robot_data();
     const typename ModelH::Data* dH = &c.partner_data();
     if (robot_stops != nullptr) {
@@ -49,7 +51,12 @@ class ModelAlternatives {
     const firmware::ContactSet set = c.scene_contacts(m);
     firmware::ContactReadings readings;
     firmware::read_contacts<ModelR>(set, robot, *dR, period_s, readings);
-    coupled_->update(set, *dH, *dR, nullptr, m.from_sensors ? &readings : nullptr);
+    // As the controller: from the sensors, the bar's share of the partner's hand forces too.
+    const bool share = m.from_sensors && bar_share_from_readings;
+    Eigen::Matrix<double, ModelH::kNumDofs, 1> bar_share;
+    if (share) bar_share = firmware::bar_share_on_partner<ModelH>(set, partner, *dH, readings);
+    coupled_->update(set, *dH, *dR, nullptr, m.from_sensors ? &readings : nullptr,
+                     share ? &bar_share : nullptr);
     Eigen::Matrix<double, kNH, 1> tau_H;
     for (int j = 0; j < kNH; ++j) tau_H(j) = partner.joints[j].torque_Nm;
     Eigen::Matrix<double, kNR, 1> tau_R;

@@ -34,12 +34,15 @@ struct ModelPrediction {
 
 // The models the check compares: the controller's own, as its tick used it, and the scene's
 // contacts modelled other ways on the same tick (model_alternatives.hpp).
-inline constexpr int kModelCheckModels = 4;
+inline constexpr int kModelCheckModels = 5;
 inline constexpr std::array<const char*, kModelCheckModels> kModelCheckModelNames = {
-    "the controller's model (compliant grips; rigid soles and thighs, the feet too when seated)",
+    "the controller's model (compliant grips, the bar's share of the partner's hands; rigid "
+    "soles and thighs, the feet too when seated)",
     "every contact compliant (soles and thighs with the bench's contact material)",
     "rigid contacts, seated on the thighs alone (the design note's)",
-    "the controller's model, and the robot's joints on their stops held (end_stops.hpp)"};
+    "the controller's model, and the robot's joints on their stops held (end_stops.hpp)",
+    "the controller's model without the bar's share of the partner's hand forces (the pairs "
+    "alone)"};
 
 struct ModelCheckTick {
   double time_s = 0.0;

@@ -10,10 +10,14 @@
 
 namespace pact::firmware {
 
+// Which of an agent's wrench samples the tick uses: none; those flagged valid (each is then
+// checked, an invalid one is left unused); or every one (an invalid one is a fault).
+enum class WrenchUse : std::uint8_t { kNone, kValidOnes, kAll };
+
 // Fault bits for one agent's samples; the model gives the joints' position limits.
 template <typename Model, int kJoints>
 std::uint32_t check_sensors(const hal::AgentSensors<kJoints>& s, const SensorLimits& lim,
-                            bool wrenches_required) noexcept {
+                            WrenchUse wrenches) noexcept {
   static_assert(kJoints == Model::kNumJoints, "sensor frame and model disagree on joints");
   std::uint32_t faults = 0;
   for (int j = 0; j < kJoints; ++j) {
@@ -33,9 +37,12 @@ std::uint32_t check_sensors(const hal::AgentSensors<kJoints>& s, const SensorLim
       faults |= kFaultSensorOutOfRange;
     }
   }
-  if (wrenches_required) {
+  if (wrenches != WrenchUse::kNone) {
     for (const hal::WrenchSample& w : s.wrenches) {
-      if (!w.valid) faults |= kFaultSensorInvalid;
+      if (!w.valid) {
+        if (wrenches == WrenchUse::kAll) faults |= kFaultSensorInvalid;
+        continue;
+      }
       if (w.fault_word != hal::kDeviceOk) faults |= kFaultDevice;
       for (int k = 0; k < 6; ++k) {
         if (!std::isfinite(w.wrench[k])) {

@@ -437,8 +437,10 @@ template <typename ModelH, typename ModelR>
 inline bool SitToStandController<ModelH, ModelR>::estimate_ok(const Sensors& s,
                                                               bool wrenches) noexcept {
   const std::uint32_t f =
-      check_sensors<ModelR>(s.robot, config_.sensor_limits, wrenches) |
-      check_sensors<ModelH>(s.partner, config_.sensor_limits, false) |
+      check_sensors<ModelR>(s.robot, config_.sensor_limits,
+                            wrenches ? WrenchUse::kAll : WrenchUse::kNone) |
+      // The partner's hand readings give the bar's share (bar_share_on_partner).
+      check_sensors<ModelH>(s.partner, config_.sensor_limits, WrenchUse::kValidOnes) |
       (std::isfinite(s.time_s) ? 0u : static_cast<std::uint32_t>(kFaultSensorNonFinite));
   faults_ |= f;
   return f == 0;

@@ -87,7 +87,7 @@ TEST_F(ControllerTick, NonFiniteSensorValuesLatchTheSafeState) {
                             std::numeric_limits<double>::infinity()};
   int cases = 0;
   for (double poison : poisons) {
-    for (int field = 0; field < 3 * Model::kNumJoints * 2 + 6 * 6 + 1; ++field) {
+    for (int field = 0; field < 3 * Model::kNumJoints * 2 + 2 * 6 * 6 + 1; ++field) {
       ASSERT_TRUE(controller_->reset(seated_frame(0.0)));
       Sensors s = seated_frame(0.001);
       int f = field;
@@ -101,8 +101,9 @@ TEST_F(ControllerTick, NonFiniteSensorValuesLatchTheSafeState) {
          : g % 3 == 1 ? joint.velocity_rad_s
                       : joint.torque_Nm) = poison;
       } else {
-        f -= 3 * Model::kNumJoints * 2;
-        s.robot.wrenches[f / 6].wrench[f % 6] = poison;
+        f -= 3 * Model::kNumJoints * 2;  // the robot's six sites, then the partner's
+        auto& agent = f < 36 ? s.robot : s.partner;
+        agent.wrenches[(f % 36) / 6].wrench[f % 6] = poison;
       }
       controller_->tick(s, cmd_, status_);
       EXPECT_NE(status_.faults & pact::firmware::kFaultSensorNonFinite, 0u) << "field " << field;
@@ -115,7 +116,7 @@ TEST_F(ControllerTick, NonFiniteSensorValuesLatchTheSafeState) {
       ++cases;
     }
   }
-  EXPECT_EQ(cases, 2 * (1 + 6 * Model::kNumJoints + 36));
+  EXPECT_EQ(cases, 2 * (1 + 6 * Model::kNumJoints + 72));
   // An explicit reset re-enables.
   ASSERT_TRUE(controller_->reset(seated_frame(0.003)));
   controller_->tick(seated_frame(0.004), cmd_, status_);
@@ -136,6 +137,19 @@ TEST_F(ControllerTick, ImpossibleOrInvalidSamplesFault) {
   controller_->tick(s, cmd_, status_);
   EXPECT_NE(status_.faults & pact::firmware::kFaultSensorInvalid, 0u);
   expect_safe(cmd_);
+
+  // A partner's wrench sample flagged valid is checked (its hands give the bar's share); one
+  // flagged invalid is left unused.
+  ASSERT_TRUE(controller_->reset(seated_frame(0.0)));
+  s = seated_frame(0.001);
+  s.partner.wrenches[static_cast<int>(pact::hal::WrenchSite::kLeftHand)].wrench[0] = 1e5;
+  controller_->tick(s, cmd_, status_);
+  EXPECT_NE(status_.faults & pact::firmware::kFaultSensorOutOfRange, 0u);
+  expect_safe(cmd_);
+  ASSERT_TRUE(controller_->reset(seated_frame(0.0)));
+  s.partner.wrenches[static_cast<int>(pact::hal::WrenchSite::kLeftHand)].valid = false;
+  controller_->tick(s, cmd_, status_);
+  EXPECT_EQ(status_.faults, 0u);
 
   ASSERT_TRUE(controller_->reset(seated_frame(0.0)));
   controller_->raise_fault(pact::firmware::kFaultExternal);  // e-stop

@@ -197,10 +197,7 @@ class CoupledDynamics {
   void robot_accelerations(const JointsR& tau_R, DofsR& dnu) const noexcept {
     RowsVector f;
     contact_wrenches(tau_R, f);
-    dnu.noalias() = QR_.transpose() * f;
-    dnu.template tail<kNR>() += tau_R;
-    ModelR::solve_mass_matrix(*dR_, dnu.data());
-    dnu -= uR_;
+    accelerations_of<ModelR>(*dR_, QR_, uR_, tau_R, f, dnu);
   }
 
   // H's accelerations for tau_H and tau_R: dnu_H = M_H^-1 (B_H tau_H + Q_H^T f* - h_H) (mixed),
@@ -209,10 +206,7 @@ class CoupledDynamics {
                              Eigen::Matrix<double, kNvH, 1>& dnu) const noexcept {
     RowsVector f;
     contact_wrenches(tau_H, tau_R, f);
-    dnu.noalias() = QH_.transpose() * f;
-    dnu.template tail<kNH>() += tau_H;
-    ModelH::solve_mass_matrix(*dH_, dnu.data());
-    dnu -= uH_;
+    accelerations_of<ModelH>(*dH_, QH_, uH_, tau_H, f, dnu);
   }
 
   // G1 = -Gamma^-1 Q_H M_H^-1 B_H and G2 = -Gamma^-1 Q_R M_R^-1 B_R, explicitly: one mass
@@ -421,6 +415,16 @@ class CoupledDynamics {
       const Eigen::Matrix<double, 1, 6> zj = dinv(r) * Za.row(r).template segment<6>(6 * j);
       block.noalias() += zi * zj;
     }
+  }
+
+  // One agent's dnu = M^-1 (B tau + Q^T f) - u, u = M^-1 (h - any known force).
+  template <typename Model, typename Q, typename U, typename Tau, typename Dnu>
+  static void accelerations_of(const typename Model::Data& d, const Q& rows, const U& u,
+                               const Tau& tau, const RowsVector& f, Dnu& dnu) noexcept {
+    dnu.noalias() = rows.transpose() * f;
+    dnu.template tail<Model::kNumJoints>() += tau;
+    Model::solve_mass_matrix(d, dnu.data());
+    dnu -= u;
   }
 
   // X <- M_R^-1 X for kNR right-hand sides, six per generated solve.

@@ -39,10 +39,8 @@ std::uint32_t check_sensors(const hal::AgentSensors<kJoints>& s, const SensorLim
   }
   if (wrenches != WrenchUse::kNone) {
     for (const hal::WrenchSample& w : s.wrenches) {
-      if (!w.valid) {
-        if (wrenches == WrenchUse::kAll) faults |= kFaultSensorInvalid;
-        continue;
-      }
+      if (!w.valid && wrenches == WrenchUse::kValidOnes) continue;  // unused
+      if (!w.valid) faults |= kFaultSensorInvalid;
       if (w.fault_word != hal::kDeviceOk) faults |= kFaultDevice;
       for (int k = 0; k < 6; ++k) {
         if (!std::isfinite(w.wrench[k])) {

@@ -305,10 +305,16 @@ void Plant::Impl::update_joint_state(AgentSim& s) noexcept {
     const Eigen::Matrix3d Rc = detail::rotation_of(s.bodies[child]);
     const Eigen::Matrix3d Rrel = Rp.transpose() * Rc;  // = Rz(q)
     s.joint_q[j] = std::atan2(Rrel(1, 0), Rrel(0, 0));
-    const Eigen::Vector3d w =
-        vec(dBodyGetAngularVel(s.bodies[child])) - vec(dBodyGetAngularVel(s.bodies[parent]));
-    s.joint_dq[j] = w.dot(Rc.col(2));
+    s.joint_dq[j] = joint_rate_rad_s(s, j, Rc);
   }
+}
+
+double Plant::Impl::joint_rate_rad_s(const AgentSim& s, int j,
+                                     const Eigen::Matrix3d& world_R_child) noexcept {
+  const int child = j + 1, parent = s.setup->model.bodies[child].parent;
+  const Eigen::Vector3d w =
+      vec(dBodyGetAngularVel(s.bodies[child])) - vec(dBodyGetAngularVel(s.bodies[parent]));
+  return w.dot(world_R_child.col(2));
 }
 
 void Plant::Impl::apply_board_torques(AgentSim& s) noexcept {
@@ -423,10 +429,7 @@ double Plant::applied_torque_Nm(Agent a, int joint) const noexcept {
 double Plant::joint_velocity_rad_s(Agent a, int joint) const noexcept {
   const AgentSim& s = impl_->agents[static_cast<int>(a)];
   if (joint < 0 || joint >= static_cast<int>(s.hinges.size())) return 0.0;
-  const int child = joint + 1, parent = s.setup->model.bodies[child].parent;
-  const Eigen::Vector3d w =
-      vec(dBodyGetAngularVel(s.bodies[child])) - vec(dBodyGetAngularVel(s.bodies[parent]));
-  return w.dot(detail::rotation_of(s.bodies[child]).col(2));
+  return Impl::joint_rate_rad_s(s, joint, detail::rotation_of(s.bodies[joint + 1]));
 }
 void Plant::silence_joint(Agent a, int joint, bool silent) noexcept {
   AgentSim& s = impl_->agents[static_cast<int>(a)];

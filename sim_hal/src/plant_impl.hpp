@@ -128,6 +128,10 @@ struct Plant::Impl {
   void build_environment();
   void build_bar();
   void update_joint_state(AgentSim& s) noexcept;
+  // Joint j's rate: the child body's angular velocity relative to its parent's, about the
+  // joint axis (the child's z), as the encoders are made.
+  static double joint_rate_rad_s(const AgentSim& s, int j,
+                                 const Eigen::Matrix3d& world_R_child) noexcept;
   void apply_board_torques(AgentSim& s) noexcept;
   void apply_grip_forces(AgentSim& s) noexcept;
   void step() noexcept;

@@ -23,30 +23,25 @@ class ModelAlternatives {
 
   // The scene's contacts in the controller's current state (Controller::scene_contacts),
   // with the compliances and the seated feet of m.
-  // With robot_stops (partner_stops), that agent's joints on their stops are held as it says
-  // (end_stops.hpp), on the mass matrix made again from the controller's Data. Without
-  // bar_share_from_readings, the partner's hands take minus the robot's (the pairs alone).
+  // With robot_stops, the robot's joints on their stops are held as it says (end_stops.hpp),
+  // on the mass matrix made again from the controller's Data. Without bar_share_from_readings,
+  // the partner's hands take minus the robot's (the pairs alone).
   template <typename Controller>
   ModelPrediction predict(const Controller& c, const firmware::ContactModel& m,
                           const hal::AgentSensors<kNR>& robot,
                           const hal::AgentSensors<kNH>& partner,
                           const std::array<double, 32>& torque_sent_Nm, double period_s,
                           const firmware::EndStopModel* robot_stops = nullptr,
-                          const firmware::EndStopModel* partner_stops = nullptr,
                           bool bar_share_from_readings = true) {
     const typename ModelR::Data* dR = &c.robot_data();
     const typename ModelH::Data* dH = &c.partner_data();
     if (robot_stops != nullptr) {
       *dR_ = c.robot_data();
-      held_dynamics<ModelR>(firmware::joints_on_stops<ModelR>(robot.joints, *robot_stops),
-                            *robot_stops, *dR_);
+      ModelR::mass_matrix(*dR_);  // again from the spatial inertias, with the holds
+      firmware::hold_joints_on_stops<ModelR>(
+          firmware::joints_on_stops<ModelR>(robot.joints, *robot_stops), *robot_stops, *dR_);
+      ModelR::factorize_mass_matrix(*dR_);
       dR = dR_.get();
-    }
-    if (partner_stops != nullptr) {
-      *dH_ = c.partner_data();
-      held_dynamics<ModelH>(firmware::joints_on_stops<ModelH>(partner.joints, *partner_stops),
-                            *partner_stops, *dH_);
-      dH = dH_.get();
     }
     const firmware::ContactSet set = c.scene_contacts(m);
     firmware::ContactReadings readings;
@@ -96,17 +91,8 @@ class ModelAlternatives {
 
  private:
   using Coupled = firmware::CoupledDynamics<ModelH, ModelR>;
-  // The mass matrix again from the Data's spatial inertias, with `held` on their stops.
-  template <typename Model>
-  static void held_dynamics(std::uint32_t held, const firmware::EndStopModel& stops,
-                            typename Model::Data& d) {
-    Model::mass_matrix(d);
-    firmware::hold_joints_on_stops<Model>(held, stops, d);
-    Model::factorize_mass_matrix(d);
-  }
   std::unique_ptr<Coupled> coupled_ = std::make_unique<Coupled>();
   std::unique_ptr<typename ModelR::Data> dR_ = std::make_unique<typename ModelR::Data>();
-  std::unique_ptr<typename ModelH::Data> dH_ = std::make_unique<typename ModelH::Data>();
 };
 
 }  // namespace pact::demo

@@ -410,7 +410,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
                                   status.torque_command_Nm, pc.period_s, &robot_stops_held);
         check.model[4] =
             alternatives->predict(*controller, cc.contact_model, sensors->robot, sensors->partner,
-                                  status.torque_command_Nm, pc.period_s, nullptr, nullptr, false);
+                                  status.torque_command_Nm, pc.period_s, nullptr, false);
       }
       check.plant.momentum_rate =
           (plant.centroidal_momentum(sim::Agent::kRobot) - momentum_before) / pc.period_s;

@@ -134,9 +134,26 @@ struct ContactModel {
   double grip_damping_Nm_s_rad = 0.3;
   // Seated, the feet rest on the floor beside the thighs on the seat.
   bool seated_on_feet_too = true;
+  // On the feet the grips are rigid rows (still starting from their readings where the rigid
+  // model leaves a force undetermined). Modelled compliant there, the grip's force is its
+  // one-tick-old reading plus (K h^2 + C h) = 0.18 kg times the hand's acceleration: nearly
+  // all reading, which the law answers within the tick, and with the arms driven from the feet
+  // that loop rang at 250-500 Hz (the ankle rolls' torque 1.3 N m from tick to tick, 0.2 with
+  // rigid grips; the soles' force 1.5 N against 0.14; docs/controller.md). Over the law's time
+  // scale the grip, whose spring and damper settle a forearm within 5 ms, is rigid anyway.
+  // Seated the arms hang from a body the seat holds, and the same loop is calm (rigid grips
+  // there made the pull's chatter 30 % larger).
+  bool rigid_grips_on_feet = true;
   // The contacts start from their sensors' readings (CoupledDynamics::update). Off: the design
   // note's rigid model, for a bench whose wrench readings are mostly solver error.
   bool from_sensors = true;
+
+  ContactModel with_rigid_grips() const noexcept {
+    ContactModel m = *this;
+    m.grip_stiffness_N_m = m.grip_damping_N_s_m = 0.0;
+    m.grip_stiffness_Nm_rad = m.grip_damping_Nm_s_rad = 0.0;
+    return m;
+  }
 
   // Every contact rigid (the design note's model), the feet seated too.
   static ContactModel rigid() noexcept {

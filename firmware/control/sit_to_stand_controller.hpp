@@ -153,6 +153,9 @@ class SitToStandController {
 
   void set_robot_contacts(RobotContacts which) noexcept;
 
+  // The midpoint of the two soles' CoP-box centres, world (the estimate's frame).
+  Eigen::Vector3d support_centre_m() const noexcept;
+
   // sum over the hands of J_hand^T w: the measured pull of the bar as a generalized force on R.
   DofsR measured_hand_force(const Sensors& s) const noexcept;
 

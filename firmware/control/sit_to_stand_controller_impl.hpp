@@ -523,14 +523,41 @@ inline void SitToStandController<ModelH, ModelR>::step_state_machine(const Senso
   const StateParameters& p = machine_.parameters();
   if (p.contacts == RobotContacts::kFeet && robot_contacts_ != RobotContacts::kFeet) {
     set_robot_contacts(RobotContacts::kFeet);
-    robot_estimator_.reanchor(FR::l_sole, dR_);
+    // The soles are flat on level ground: the new anchor's roll and pitch are zero, not what
+    // the thigh-anchored estimate accumulated (the thighs roll on the seat's edge, which the
+    // thigh anchor cannot see: 3.7 degrees of sole pitch at the transfer, 2.2 cm of CoM).
+    robot_estimator_.reanchor(FR::l_sole, dR_, AnchorOrientation::kLevel);
     // The angular momentum was free in state 2: its integral starts again on the feet.
     task_.clear_angular_integral();
   }
   set_posture(p.posture_rad, s.time_s);
   const auto now = com_reference_.sample(s.time_s);
-  com_reference_.start(now.position, dR_.com_position_m + p.com_delta_m, s.time_s,
-                       p.com_duration_s);
+  // On the feet the CoM's horizontal target is the centre of the support, where the CoP has
+  // the most room on every side; its height is the state's move. The design note's x and y
+  // moves are from the CoM measured at the transition, which depends on the seating: on this
+  // scene's (the feet drawn back under the knees) they put the lift's target 4 cm ahead of the
+  // soles' centre, 1 cm inside the CoP box's front edge, and the robot held it there by leaning
+  // on the bar, 45 N a hand against a yielding partner, until its ankles' torque chattered.
+  Eigen::Vector3d target = dR_.com_position_m + p.com_delta_m;
+  if (p.contacts == RobotContacts::kFeet) {
+    const Eigen::Vector3d support = support_centre_m();
+    target.x() = support.x();
+    target.y() = support.y();
+  }
+  com_reference_.start(now.position, target, s.time_s, p.com_duration_s);
+}
+
+template <typename ModelH, typename ModelR>
+inline Eigen::Vector3d SitToStandController<ModelH, ModelR>::support_centre_m() const noexcept {
+  using FR = typename ModelR::FrameId;
+  const CopBox& b = config_.cop_box_m;
+  const Eigen::Vector3d centre(0.5 * (b.x_min + b.x_max), 0.5 * (b.y_min + b.y_max), 0.0);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (FR f : {FR::l_sole, FR::r_sole}) {
+    const int i = static_cast<int>(f);
+    sum += dR_.frame_position_m[i] + dR_.frame_rotation[i] * centre;
+  }
+  return 0.5 * sum;
 }
 
 template <typename ModelH, typename ModelR>
@@ -549,8 +576,9 @@ inline ContactSet SitToStandController<ModelH, ModelR>::scene_contacts(
   ContactSet set;
   set.add_partner_environment(static_cast<int>(FH::l_sole));
   set.add_partner_environment(static_cast<int>(FH::r_sole));
-  for (int i = 0; i < grasps_.count(); ++i) set.add(with_contact_model<ModelR>(grasps_[i], m));
   const bool feet = robot_contacts_ == RobotContacts::kFeet;
+  const ContactModel grips = feet && m.rigid_grips_on_feet ? m.with_rigid_grips() : m;
+  for (int i = 0; i < grasps_.count(); ++i) set.add(with_contact_model<ModelR>(grasps_[i], grips));
   auto add_robot = [&](FR f) {
     Contact c;
     c.robot_frame = static_cast<int>(f);

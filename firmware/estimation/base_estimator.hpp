@@ -22,6 +22,12 @@
 
 namespace pact::firmware {
 
+// How reanchor takes the new anchor's world orientation.
+enum class AnchorOrientation : unsigned char {
+  kFromEstimate,  // as the current estimate has it: no jump anywhere
+  kLevel,         // flat on level ground: z up, the estimate's heading
+};
+
 template <typename Model>
 class BaseEstimator {
  public:
@@ -85,7 +91,12 @@ class BaseEstimator {
   // continuous across the switch. configuration() and velocity() are left as they are; the next
   // update holds that anchor still. Returns false, changing nothing (but `d`), without a
   // current estimate (no successful update since init) or for an unknown frame.
-  bool reanchor(FrameId new_anchor, Data& d) noexcept {
+  // kLevel: the new anchor is known to lie flat on level ground (a sole on the floor), so its z
+  // axis is the world's and only its heading is taken from the estimate; the base then turns
+  // by the estimate's tilt error at the switch (the old anchor's unseen roll on the seat edge),
+  // its position continuous at the anchor.
+  bool reanchor(FrameId new_anchor, Data& d,
+                AnchorOrientation orientation = AnchorOrientation::kFromEstimate) noexcept {
     if (!has_estimate_ || !valid_frame(new_anchor)) return false;
     Model::forward_kinematics(configuration_, d);
     Model::frame_jacobians(d);
@@ -93,7 +104,8 @@ class BaseEstimator {
     const Eigen::Vector3d& world_p_new_m = d.frame_position_m[slot(new_anchor)];
     if (!world_R_next.allFinite() || !world_p_new_m.allFinite()) return false;
     anchor_ = new_anchor;
-    world_R_anchor_ = orthonormalized(world_R_next);
+    world_R_anchor_ = orientation == AnchorOrientation::kLevel ? levelled(world_R_next)
+                                                               : orthonormalized(world_R_next);
     world_p_anchor_ = world_p_new_m;
     // base_T_anchor of the next anchor at the current joints, for fuse_imu before the next update.
     const Eigen::Matrix3d& world_R_base = configuration_.base_rotation;
@@ -197,6 +209,19 @@ class BaseEstimator {
     return i >= 0 && i < Model::kNumFrames;
   }
   static std::size_t slot(FrameId f) noexcept { return static_cast<std::size_t>(f); }
+
+  // The rotation with the same heading as r (its x axis projected on the ground) and z up; r's
+  // own for an x axis within kMinHeading of vertical, whose heading is undefined.
+  static Eigen::Matrix3d levelled(const Eigen::Matrix3d& r) noexcept {
+    Eigen::Vector3d x(r(0, 0), r(1, 0), 0.0);
+    if (x.norm() < kMinHeading) return orthonormalized(r);
+    x.normalize();
+    Eigen::Matrix3d out;
+    out.col(0) = x;
+    out.col(2) = Eigen::Vector3d::UnitZ();
+    out.col(1) = out.col(2).cross(out.col(0));
+    return out;
+  }
 
   static bool is_rotation(const Eigen::Matrix3d& r) noexcept {
     if (!r.allFinite()) return false;

@@ -43,8 +43,10 @@ struct PostureReference {
 
 // What the controller does while in one state.
 struct StateParameters {
-  Eigen::Vector3d com_delta_m;  // CoM reference offset (world frame) applied on entry
-  double com_duration_s;        // min-jerk duration of that CoM move
+  // CoM reference offset (world frame) from the CoM measured on entry. On the feet the
+  // controller takes only its z: the horizontal target is the soles' support centre.
+  Eigen::Vector3d com_delta_m;
+  double com_duration_s;  // min-jerk duration of that CoM move
   RobotContacts contacts;
   PostureReference posture_rad;
 };

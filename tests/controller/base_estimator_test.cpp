@@ -240,6 +240,41 @@ TEST(BaseEstimator, ReanchorAtTheContactSwitchHasNoJumpAndHoldsTheSoleStill) {
   EXPECT_GT(thigh_moved, 1e-2);
 }
 
+// kLevel: the sole is taken flat on level ground. The seat's frame is tilted (kWorldRThigh), so
+// the sole the thigh-anchored estimate gives is tilted too: levelled, its z is the world's, its
+// heading and position the estimate's, and the base turns by the tilt it had.
+TEST(BaseEstimator, ALevelReanchorTakesTheSoleFlatWithTheEstimatesHeadingAndPosition) {
+  const Trajectory trajectory;
+  Estimator estimator;
+  ASSERT_TRUE(estimator.init(FrameId::l_upper_leg_contact, kWorldRThigh, kWorldPThigh));
+  model::Data d, scratch;
+  const double t_switch = 0.15;
+  ASSERT_TRUE(estimator.update(trajectory.s(t_switch), trajectory.ds(t_switch), d));
+  const Eigen::Matrix3d world_R_sole = d.frame_rotation[slot(FrameId::l_sole)];
+  const Eigen::Vector3d world_p_sole = d.frame_position_m[slot(FrameId::l_sole)];
+  const double tilt_before = std::acos(std::clamp(world_R_sole(2, 2), -1.0, 1.0));
+  ASSERT_GT(tilt_before, 0.05) << "the estimate's sole must be tilted for this test to mean much";
+
+  ASSERT_TRUE(estimator.reanchor(FrameId::l_sole, d, pact::firmware::AnchorOrientation::kLevel));
+  const Eigen::Matrix3d& R = estimator.world_R_anchor();
+  EXPECT_LT((R.col(2) - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+  EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-14);
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-14);
+  EXPECT_NEAR(R(2, 0), 0.0, 1e-15);  // the x axis on the ground
+  const double heading = std::atan2(world_R_sole(1, 0), world_R_sole(0, 0));
+  EXPECT_NEAR(std::atan2(R(1, 0), R(0, 0)), heading, 1e-12);
+  EXPECT_LT((estimator.world_p_anchor_m() - world_p_sole).norm(), 1e-15);
+
+  // The next update holds the sole there: level, at the same point, and the base turned.
+  const model::Configuration before = estimator.configuration();
+  ASSERT_TRUE(estimator.update(trajectory.s(t_switch), trajectory.ds(t_switch), d));
+  Model::forward_kinematics(estimator.configuration(), scratch);
+  EXPECT_LT((scratch.frame_rotation[slot(FrameId::l_sole)] - R).norm(), 1e-12);
+  EXPECT_LT((scratch.frame_position_m[slot(FrameId::l_sole)] - world_p_sole).norm(), 1e-12);
+  EXPECT_GT(rotation_error_rad(estimator.configuration().base_rotation, before.base_rotation),
+            0.5 * tilt_before);
+}
+
 TEST(BaseEstimator, AnchorTwistIsZeroForRandomJointStates) {
   std::mt19937 rng(20240611);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -249,6 +249,46 @@ TEST(ControllerTickQp, OnTheFeetTheQpKeepsEachSoleInsideItsFrictionAndCopLimits)
   expect_soles_within_limits(pact::firmware::ControllerConfig{});
 }
 
+// Seated the grips are compliant (their force mostly the hands' readings); on the feet they are
+// rigid rows (ContactModel::rigid_grips_on_feet: the compliant grip's reading loop rang there).
+TEST(ControllerTickQp, TheGripsAreCompliantSeatedAndRigidOnTheFeet) {
+  using pact::firmware::ContactKind;
+  for (bool rigid_on_feet : {true, false}) {
+    pact::firmware::ControllerConfig config;
+    config.contact_model.rigid_grips_on_feet = rigid_on_feet;
+    const auto owned = std::make_unique<Controller>(config);
+    Controller& controller = *owned;
+    ASSERT_TRUE(controller.init(seated_frame(0.0)));
+    auto grips = [&](bool& all_rigid, bool& all_compliant) {
+      int n = 0;
+      all_rigid = all_compliant = true;
+      for (int i = 0; i < controller.contacts().count(); ++i) {
+        const auto& c = controller.contacts()[i];
+        if (c.kind != ContactKind::kMutual) continue;
+        ++n;
+        all_rigid = all_rigid && c.compliance.rigid();
+        for (bool r : c.compliance.rigid_axis) all_compliant = all_compliant && !r;
+      }
+      return n;
+    };
+    Commands cmd;
+    TickStatus status;
+    controller.tick(seated_frame(0.001), cmd, status);  // contacts() is the model's, this tick's
+    ASSERT_EQ(status.faults, 0u);
+    bool rigid = false, compliant = false;
+    ASSERT_EQ(grips(rigid, compliant), 2);
+    EXPECT_TRUE(compliant);
+    int on_feet = 0;
+    run_onto_the_feet(controller, cmd, status, [&] {
+      ASSERT_EQ(grips(rigid, compliant), 2);
+      EXPECT_EQ(rigid, rigid_on_feet);
+      EXPECT_EQ(compliant, !rigid_on_feet);
+      ++on_feet;
+    });
+    EXPECT_GT(on_feet, 100);
+  }
+}
+
 // Robot-only, the coupled model holds R's own contacts and not the bar's, so its rows are not
 // those of the controller's full contact set: the sole limits and the status must follow the
 // model's (they once read the partner's rows for the soles').

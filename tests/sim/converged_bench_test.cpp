@@ -1,7 +1,7 @@
 // The controller on the converged bench (the defaults: sim::PlantConfig{}, a partner that
 // pulls with a force, the firmware's force filter): what the partner does to the robot seated,
-// and the state machine's transitions on it. The stand-up itself does not hold there yet
-// (docs/simulation.md, "The controller on the converged bench").
+// the state machine's transitions on it, and the stand-up (docs/simulation.md, "The controller
+// on the converged bench").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,6 +41,49 @@ TEST(ConvergedBench, StateOneEndsOnThePartnersPullNotOnSensorNoise) {
     min_pull_N = std::min({min_pull_N, t.hand_force_x_N[0], t.hand_force_x_N[1]});
   }
   EXPECT_GT(min_pull_N, r.hand_pull_threshold_N);
+}
+
+// The stand-up with a helper: the interval verdict of the summary (RunSummary::stood_up over
+// the final 2 s) and, on the same window, the tighter bounds of a robot that stands: the pelvis
+// within 3 degrees of upright, the CoM within 1 cm of its reference (the plant's CoM, 3-D), no
+// torque over its limit, nothing on the chair.
+void expect_standing(const RunSummary& r, const char* what) {
+  ASSERT_EQ(r.states.size(), 4u) << what;
+  EXPECT_EQ(r.faults, 0u) << what;
+  EXPECT_TRUE(r.stood_up) << what;
+  EXPECT_LE(r.max_torque_over_limit_Nm, 0.0) << what;
+  ASSERT_FALSE(r.records.empty());
+  const double end_s = r.records.back().time_s;
+  int window = 0;
+  double worst_tilt = 0.0, worst_com = 0.0, worst_chair = 0.0;
+  for (const auto& t : r.records) {
+    if (t.time_s <= end_s - pact::demo::kStandingWindow_s) continue;
+    ++window;
+    worst_tilt = std::max(worst_tilt, t.base_tilt_rad);
+    double e2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      e2 += (t.com_m[k] - t.com_desired_m[k]) * (t.com_m[k] - t.com_desired_m[k]);
+    }
+    worst_com = std::max(worst_com, std::sqrt(e2));
+    worst_chair = std::max(worst_chair, t.chair_force_magnitude_N);
+  }
+  EXPECT_GT(window, 1900) << what;
+  EXPECT_LT(worst_tilt, 3.0 * M_PI / 180.0) << what;
+  EXPECT_LT(worst_com, 0.01) << what;
+  EXPECT_LT(worst_chair, 5.0) << what;
+}
+
+// 14 s: the CoM settles within 1 cm of its reference by 10-11 s (the momentum observer's 1 s
+// filter takes up the model's height error) and the heels leave the chair's face by 12 s.
+TEST(ConvergedBench, WithAHelperItStandsUp) {
+  expect_standing(pact::demo::run_sit_to_stand(converged_run(PartnerMode::kHelping, 14.0)),
+                  "nominal");
+}
+
+TEST(ConvergedBench, WithSensorNoiseItStandsToo) {
+  RunOptions noisy = converged_run(PartnerMode::kHelping, 14.0);
+  noisy.experiment.plant.noise.enabled = true;
+  expect_standing(pact::demo::run_sit_to_stand(noisy), "noise");
 }
 
 // A partner that holds the bar still, or pushes, never starts the move, and the robot stays

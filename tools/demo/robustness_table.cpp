@@ -14,12 +14,15 @@ namespace {
 
 struct RobustnessCase {
   std::string name;
-  double mass_error;
-  unsigned mass_seed;
-  bool noise;
+  double mass_error = 0.0;
+  unsigned mass_seed = 7;
+  bool noise = false;
+  bool fresh_samples = false;  // no one-tick sensor delay
+  int substeps = 0;            // 0: the bench's
+  bool tasks = true;           // the standing tasks
 };
 
-void print_case(const RobustnessCase& c, bool tasks, const RunSummary& r) {
+void print_case(const RobustnessCase& c, const RunSummary& r) {
   const char* stood = stood_label(r);
   char fell[16] = "-";
   if (r.first_fault_s >= 0.0) std::snprintf(fell, sizeof fell, "%.2f", r.first_fault_s);
@@ -29,7 +32,7 @@ void print_case(const RobustnessCase& c, bool tasks, const RunSummary& r) {
   }
   std::printf(
       "%-24s %-5s %-5s %8s %8.1f %6.1f %6.1f %9.1f %-5s %6.1f %7.2f %6.1f %6.1f\n", c.name.c_str(),
-      tasks ? "on" : "off", stood, fell, r.final_base_tilt_rad * 180.0 / M_PI,
+      c.tasks ? "on" : "off", stood, fell, r.final_base_tilt_rad * 180.0 / M_PI,
       r.final_torso_pitch_rad * 180.0 / M_PI, r.final_twist_rad * 180.0 / M_PI,
       1e3 * (r.final_com_height_m - r.final_com_height_ref_m), r.final_feet_only ? "yes" : "no",
       r.final_chair_force_magnitude_N, lean_s, r.pull_before_lean_N[0], r.pull_before_lean_N[1]);
@@ -38,12 +41,37 @@ void print_case(const RobustnessCase& c, bool tasks, const RunSummary& r) {
 
 }  // namespace
 
+// Every case the docs' robustness claims rest on (docs/simulation.md, "The controller on the
+// converged bench"): the nominal run, sensor noise, fresh samples, the plant at 2 and 4
+// substeps, 5 % mass error with seeds 1-20 and seed 7 with noise, and the nominal run without
+// the standing tasks.
 int run_robustness(const RunOptions& base) {
-  std::vector<RobustnessCase> cases = {{"nominal", 0.0, 7, false}, {"sensor noise", 0.0, 7, true}};
-  for (unsigned seed = 1; seed <= 7; ++seed) {
-    cases.push_back({"mass 5 % seed " + std::to_string(seed), 0.05, seed, false});
+  std::vector<RobustnessCase> cases;
+  cases.push_back({"nominal"});
+  RobustnessCase c{"sensor noise"};
+  c.noise = true;
+  cases.push_back(c);
+  c = {"fresh samples (no delay)"};
+  c.fresh_samples = true;
+  cases.push_back(c);
+  for (int n : {2, 4}) {
+    c = {"plant at " + std::to_string(n) + " substeps"};
+    c.substeps = n;
+    cases.push_back(c);
   }
-  cases.push_back({"mass 5 % seed 7 + noise", 0.05, 7, true});
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    c = {"mass 5 % seed " + std::to_string(seed)};
+    c.mass_error = 0.05;
+    c.mass_seed = seed;
+    cases.push_back(c);
+  }
+  c = {"mass 5 % seed 7 + noise"};
+  c.mass_error = 0.05;
+  c.noise = true;
+  cases.push_back(c);
+  c = {"nominal"};
+  c.tasks = false;
+  cases.push_back(c);
 
   std::printf("%-24s %-5s %-5s %8s %8s %6s %6s %9s %-5s %6s %7s %13s\n", "case", "tasks", "stood",
               "fault_at", "tilt", "torso", "twist", "CoM_err", "feet", "chair", "state2",
@@ -52,25 +80,25 @@ int run_robustness(const RunOptions& base) {
               "deg", "deg", "mm", "only", "N", "s", "N");
   int stood = 0, lifted = 0, runs = 0;
   double threshold_N = 0.0, filter_s = 0.0;  // the state machine's, the same in every run
-  for (bool tasks : {true, false}) {
-    for (const RobustnessCase& c : cases) {
-      RunOptions o = base;
-      o.experiment.mode = firmware::ControlMode::kPartnerAware;
-      o.experiment.partner = partner::PartnerMode::kHelping;
-      o.experiment.robot_mass_error = c.mass_error;
-      o.experiment.robot_mass_error_seed = c.mass_seed;
-      o.experiment.plant.noise.enabled = c.noise;
-      o.experiment.standing_tasks = tasks;
-      o.keep_records = false;
-      o.progress = false;
-      const RunSummary r = run_sit_to_stand(o);
-      print_case(c, tasks, r);
-      ++runs;
-      stood += r.stood_up ? 1 : 0;
-      lifted += r.at_lift_height ? 1 : 0;
-      threshold_N = r.hand_pull_threshold_N;
-      filter_s = r.force_filter_time_constant_s;
-    }
+  for (const RobustnessCase& k : cases) {
+    RunOptions o = base;
+    o.experiment.mode = firmware::ControlMode::kPartnerAware;
+    o.experiment.partner = partner::PartnerMode::kHelping;
+    o.experiment.robot_mass_error = k.mass_error;
+    o.experiment.robot_mass_error_seed = k.mass_seed;
+    o.experiment.plant.noise.enabled = k.noise;
+    if (k.fresh_samples) o.experiment.plant.one_tick_delay = false;
+    if (k.substeps > 0) o.experiment.plant.solver.substeps = k.substeps;
+    o.experiment.standing_tasks = k.tasks;
+    o.keep_records = false;
+    o.progress = false;
+    const RunSummary r = run_sit_to_stand(o);
+    print_case(k, r);
+    ++runs;
+    stood += r.stood_up ? 1 : 0;
+    lifted += r.at_lift_height ? 1 : 0;
+    threshold_N = r.hand_pull_threshold_N;
+    filter_s = r.force_filter_time_constant_s;
   }
   char buf[32];
   std::printf(

@@ -75,6 +75,10 @@ void emit_forward_kinematics(CodeWriter& w, const EmitContext& c) {
   w.close();
 }
 
+// The parent's vectors are carried in locals from one body to the next along a chain, and
+// read back from Data only where the chain branches: read straight after the previous
+// iteration stored them, the cross products' unaligned pair loads cannot be forwarded from
+// those stores, a stall per body.
 void emit_forward_velocities(CodeWriter& w) {
   w.open("void forward_velocities(const DofVector& nu, Data& d)");
   w.line("d.nu = nu;");
@@ -82,20 +86,34 @@ void emit_forward_velocities(CodeWriter& w) {
   w.line("d.body_angular_velocity_rad_s[0] = nu.segment<3>(3);");
   w.line("d.body_angular_bias_rad_s2[0].setZero();");
   w.line("d.body_origin_bias_m_s2[0].setZero();");
+  w.line("// the last body's vectors: the next body's parent's, except where the tree branches");
+  w.line("Vector3 wp = nu.segment<3>(3), vp = nu.head<3>(), ap = Vector3::Zero(), bp = ap;");
+  w.line("int previous = 0;");
   w.open("for (int i = 1; i < kNumBodies; ++i)");
   w.line("const int k = kTopologicalOrder[i];");
   w.line("const int p = kBodies[k].parent;");
-  w.line("const Vector3& wp = d.body_angular_velocity_rad_s[p];");
+  w.open("if (p != previous)");
+  w.line("wp = d.body_angular_velocity_rad_s[p];");
+  w.line("vp = d.body_origin_velocity_m_s[p];");
+  w.line("ap = d.body_angular_bias_rad_s2[p];");
+  w.line("bp = d.body_origin_bias_m_s2[p];");
+  w.close();
   w.line("const Vector3 z = d.body_rotation[k].col(2);");
   w.line("const double qd = nu(k + 5);");
   w.line("const Vector3 r = d.body_position_m[k] - d.body_position_m[p];");
-  w.line("d.body_origin_velocity_m_s[k] = d.body_origin_velocity_m_s[p] + wp.cross(r);");
-  w.line("d.body_origin_bias_m_s2[k] =");
-  w.line(
-      "    d.body_origin_bias_m_s2[p] + d.body_angular_bias_rad_s2[p].cross(r) + "
-      "wp.cross(wp.cross(r));");
-  w.line("d.body_angular_bias_rad_s2[k] = d.body_angular_bias_rad_s2[p] + wp.cross(z) * qd;");
-  w.line("d.body_angular_velocity_rad_s[k] = wp + z * qd;");
+  w.line("const Vector3 v = vp + wp.cross(r);");
+  w.line("const Vector3 b = bp + ap.cross(r) + wp.cross(wp.cross(r));");
+  w.line("const Vector3 a = ap + wp.cross(z) * qd;");
+  w.line("const Vector3 wk = wp + z * qd;");
+  w.line("d.body_origin_velocity_m_s[k] = v;");
+  w.line("d.body_origin_bias_m_s2[k] = b;");
+  w.line("d.body_angular_bias_rad_s2[k] = a;");
+  w.line("d.body_angular_velocity_rad_s[k] = wk;");
+  w.line("wp = wk;");
+  w.line("vp = v;");
+  w.line("ap = a;");
+  w.line("bp = b;");
+  w.line("previous = k;");
   w.close();
   w.close();
 }

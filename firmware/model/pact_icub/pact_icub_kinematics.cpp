@@ -938,18 +938,34 @@ void forward_velocities(const DofVector& nu, Data& d) {
   d.body_angular_velocity_rad_s[0] = nu.segment<3>(3);
   d.body_angular_bias_rad_s2[0].setZero();
   d.body_origin_bias_m_s2[0].setZero();
+  // the last body's vectors: the next body's parent's, except where the tree branches
+  Vector3 wp = nu.segment<3>(3), vp = nu.head<3>(), ap = Vector3::Zero(), bp = ap;
+  int previous = 0;
   for (int i = 1; i < kNumBodies; ++i) {
     const int k = kTopologicalOrder[i];
     const int p = kBodies[k].parent;
-    const Vector3& wp = d.body_angular_velocity_rad_s[p];
+    if (p != previous) {
+      wp = d.body_angular_velocity_rad_s[p];
+      vp = d.body_origin_velocity_m_s[p];
+      ap = d.body_angular_bias_rad_s2[p];
+      bp = d.body_origin_bias_m_s2[p];
+    }
     const Vector3 z = d.body_rotation[k].col(2);
     const double qd = nu(k + 5);
     const Vector3 r = d.body_position_m[k] - d.body_position_m[p];
-    d.body_origin_velocity_m_s[k] = d.body_origin_velocity_m_s[p] + wp.cross(r);
-    d.body_origin_bias_m_s2[k] =
-        d.body_origin_bias_m_s2[p] + d.body_angular_bias_rad_s2[p].cross(r) + wp.cross(wp.cross(r));
-    d.body_angular_bias_rad_s2[k] = d.body_angular_bias_rad_s2[p] + wp.cross(z) * qd;
-    d.body_angular_velocity_rad_s[k] = wp + z * qd;
+    const Vector3 v = vp + wp.cross(r);
+    const Vector3 b = bp + ap.cross(r) + wp.cross(wp.cross(r));
+    const Vector3 a = ap + wp.cross(z) * qd;
+    const Vector3 wk = wp + z * qd;
+    d.body_origin_velocity_m_s[k] = v;
+    d.body_origin_bias_m_s2[k] = b;
+    d.body_angular_bias_rad_s2[k] = a;
+    d.body_angular_velocity_rad_s[k] = wk;
+    wp = wk;
+    vp = v;
+    ap = a;
+    bp = b;
+    previous = k;
   }
 }
 

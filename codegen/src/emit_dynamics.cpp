@@ -46,12 +46,45 @@ void emit_motion_axes(CodeWriter& w) {
 // every joint, and compact code keeps the whole tick in the instruction cache.
 void emit_mass_matrix(CodeWriter& w, const EmitContext& c) {
   const auto& t = c.tree;
+  // The joint bodies from each body up to the base, from a table: walked through the parents,
+  // each step waited for the load of the last.
+  std::string first = "constexpr int kChainFirst[] = {0", chain;
+  int count = 0;
+  for (int k = 1; k < static_cast<int>(t.bodies.size()); ++k) {
+    for (const int a : c.joint_chain(k)) chain += (count++ ? ", " : "") + std::to_string(a);
+    first += ", " + std::to_string(count);
+  }
+  w.open_namespace("");
+  w.line("// Body k's joint and the joints above it, nearest first:");
+  w.line("// kChain[kChainFirst[k - 1] ... kChainFirst[k]).");
+  w.line(first, "};");
+  w.line("constexpr int kChain[] = {", chain, "};");
+  w.line("}  // namespace");
+  w.blank();
   w.open("void mass_matrix(Data& d)");
   w.line("auto& Ic = d.composite_inertia;");
   w.line("Ic = d.body_inertia;");
+  w.line("// the last sum, carried in locals: the next body's composite, except where the tree");
+  w.line("// branches (each sum stored and read straight back was a chain of store-to-load waits)");
+  w.line("double cm = 0.0;");
+  w.line("Vector3 ch = Vector3::Zero();");
+  w.line("Matrix3 cI = Matrix3::Zero();");
+  w.line("int carried = -1;");
   w.open("for (int i = kNumBodies - 1; i > 0; --i)");
   w.line("const int k = kTopologicalOrder[i];");
-  w.line("add(Ic[kBodies[k].parent], Ic[k]);");
+  w.open("if (k != carried)");
+  w.line("cm = Ic[k].mass_kg;");
+  w.line("ch = Ic[k].first_moment_kgm;");
+  w.line("cI = Ic[k].rotational_kgm2;");
+  w.close();
+  w.line("carried = kBodies[k].parent;");
+  w.line("SpatialInertia& s = Ic[carried];");
+  w.line("cm += s.mass_kg;");
+  w.line("ch += s.first_moment_kgm;");
+  w.line("cI += s.rotational_kgm2;");
+  w.line("s.mass_kg = cm;");
+  w.line("s.first_moment_kgm = ch;");
+  w.line("s.rotational_kgm2 = cI;");
   w.close();
   w.line("MassMatrix& M = d.mass_matrix;");
   emit_motion_axes(w);
@@ -70,7 +103,8 @@ void emit_mass_matrix(CodeWriter& w, const EmitContext& c) {
   w.line("const Vector3 n = s.rotational_kgm2 * Sw(k) + s.first_moment_kgm.cross(Sv[k]);");
   w.line("const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw(k));");
   w.line("const int col = k + 5;");
-  w.open("for (int a = k; a > 0; a = kBodies[a].parent)");
+  w.open("for (int i = kChainFirst[k - 1]; i < kChainFirst[k]; ++i)");
+  w.line("const int a = kChain[i];");
   w.line("M(a + 5, col) = Sw(a).dot(n) + Sv[a].dot(f);");
   w.line("M(col, a + 5) = M(a + 5, col);");
   w.close();
@@ -80,7 +114,6 @@ void emit_mass_matrix(CodeWriter& w, const EmitContext& c) {
   w.line("M.block<1, 3>(col, 3) = n.transpose();");
   w.close();
   w.close();
-  (void)t;
 }
 
 // Recursive Newton-Euler with the gravity trick (the base accelerates up at g). With
@@ -166,12 +199,6 @@ std::string emit_dynamics_source(const EmitContext& c) {
   w.blank();
   w.open_namespace(c.ns());
   w.open_namespace("");
-  w.blank();
-  w.open("inline void add(SpatialInertia& to, const SpatialInertia& from)");
-  w.line("to.mass_kg += from.mass_kg;");
-  w.line("to.first_moment_kgm += from.first_moment_kgm;");
-  w.line("to.rotational_kgm2 += from.rotational_kgm2;");
-  w.close();
   w.blank();
   emit_rnea(w);
   w.blank();

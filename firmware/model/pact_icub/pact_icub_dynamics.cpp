@@ -7,12 +7,6 @@
 namespace pact::model::pact_icub {
 namespace {
 
-inline void add(SpatialInertia& to, const SpatialInertia& from) {
-  to.mass_kg += from.mass_kg;
-  to.first_moment_kgm += from.first_moment_kgm;
-  to.rotational_kgm2 += from.rotational_kgm2;
-}
-
 template <bool kWithAcceleration>
 void rnea(const DofVector& dnu, const Data& d, DofVector& tau) {
   const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes
@@ -82,12 +76,37 @@ void spatial_inertias(Data& d) {
   }
 }
 
+namespace {
+// Body k's joint and the joints above it, nearest first:
+// kChain[kChainFirst[k - 1] ... kChainFirst[k]).
+constexpr int kChainFirst[] = {0, 1, 3, 6, 10, 15, 21, 28, 32, 37, 43, 50, 51, 53, 56, 60, 65, 71, 72, 74, 77, 81, 86, 92};
+constexpr int kChain[] = {1, 2, 1, 3, 2, 1, 4, 3, 2, 1, 5, 4, 3, 2, 1, 6, 5, 4, 3, 2, 1, 7, 6, 5, 4, 3, 2, 1, 8, 3, 2, 1, 9, 8, 3, 2, 1, 10, 9, 8, 3, 2, 1, 11, 10, 9, 8, 3, 2, 1, 12, 13, 12, 14, 13, 12, 15, 14, 13, 12, 16, 15, 14, 13, 12, 17, 16, 15, 14, 13, 12, 18, 19, 18, 20, 19, 18, 21, 20, 19, 18, 22, 21, 20, 19, 18, 23, 22, 21, 20, 19, 18};
+}  // namespace
+
 void mass_matrix(Data& d) {
   auto& Ic = d.composite_inertia;
   Ic = d.body_inertia;
+  // the last sum, carried in locals: the next body's composite, except where the tree
+  // branches (each sum stored and read straight back was a chain of store-to-load waits)
+  double cm = 0.0;
+  Vector3 ch = Vector3::Zero();
+  Matrix3 cI = Matrix3::Zero();
+  int carried = -1;
   for (int i = kNumBodies - 1; i > 0; --i) {
     const int k = kTopologicalOrder[i];
-    add(Ic[kBodies[k].parent], Ic[k]);
+    if (k != carried) {
+      cm = Ic[k].mass_kg;
+      ch = Ic[k].first_moment_kgm;
+      cI = Ic[k].rotational_kgm2;
+    }
+    carried = kBodies[k].parent;
+    SpatialInertia& s = Ic[carried];
+    cm += s.mass_kg;
+    ch += s.first_moment_kgm;
+    cI += s.rotational_kgm2;
+    s.mass_kg = cm;
+    s.first_moment_kgm = ch;
+    s.rotational_kgm2 = cI;
   }
   MassMatrix& M = d.mass_matrix;
   const auto& Sv = d.joint_axis_moment_m;  // linear parts of the joint axes
@@ -107,7 +126,8 @@ void mass_matrix(Data& d) {
     const Vector3 n = s.rotational_kgm2 * Sw(k) + s.first_moment_kgm.cross(Sv[k]);
     const Vector3 f = s.mass_kg * Sv[k] - s.first_moment_kgm.cross(Sw(k));
     const int col = k + 5;
-    for (int a = k; a > 0; a = kBodies[a].parent) {
+    for (int i = kChainFirst[k - 1]; i < kChainFirst[k]; ++i) {
+      const int a = kChain[i];
       M(a + 5, col) = Sw(a).dot(n) + Sv[a].dot(f);
       M(col, a + 5) = M(a + 5, col);
     }

@@ -43,12 +43,21 @@ void rnea(const DofVector& dnu, const Data& d, DofVector& tau) {
             Vv[k].cross(pf);
     Ff[k] = s.mass_kg * Av[k] - s.first_moment_kgm.cross(Aw[k]) + Vw[k].cross(pf);
   }
+  // the last sum carried in locals, as the composite inertias of mass_matrix
+  Vector3 fn = Vector3::Zero(), ff = Vector3::Zero();
+  int carried = -1;
   for (int i = kNumBodies - 1; i > 0; --i) {
     const int k = kTopologicalOrder[i];
-    const int p = kBodies[k].parent;
-    tau(k + 5) = Sw(k).dot(Fn[k]) + Sv[k].dot(Ff[k]);
-    Fn[p] += Fn[k];
-    Ff[p] += Ff[k];
+    if (k != carried) {
+      fn = Fn[k];
+      ff = Ff[k];
+    }
+    tau(k + 5) = Sw(k).dot(fn) + Sv[k].dot(ff);
+    carried = kBodies[k].parent;
+    fn += Fn[carried];
+    ff += Ff[carried];
+    Fn[carried] = fn;
+    Ff[carried] = ff;
   }
   tau.head<3>() = Ff[0];
   tau.segment<3>(3) = Fn[0];

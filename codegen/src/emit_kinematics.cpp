@@ -1,77 +1,59 @@
-// Forward kinematics, velocities, frame Jacobians and dJ*nu, specialized to the model:
-// constant transforms are folded in, zero entries skipped, and every joint turns about z.
+// Forward kinematics, velocities, frame Jacobians and dJ*nu: loops over the constant tables
+// (bodies, frames, each frame's joints); every joint turns about the z axis of its body.
 #include "code_writer.hpp"
 #include "emit.hpp"
 
 namespace pact::codegen {
 namespace {
 
-std::string at(const std::string& m, int r, int k) {
-  return m + "(" + std::to_string(r) + ", " + std::to_string(k) + ")";
-}
-
-// out(r, k) = sum_i in(r, i) * C(i, k): a rotation times a constant rotation.
-void emit_rotation_times_constant(CodeWriter& w, const std::string& in, const Eigen::Matrix3d& C,
-                                  const std::string& out_prefix) {
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) {
-      std::vector<std::pair<double, std::string>> terms;
-      for (int i = 0; i < 3; ++i) terms.emplace_back(C(i, k), at(in, r, i));
-      w.line("const double ", out_prefix, r, k, " = ", linear_combination(terms), ";");
-    }
-  }
-}
-
-// out = base + R * t for a constant t (no code for zero entries).
-void emit_point(CodeWriter& w, const std::string& out, const std::string& base,
-                const std::string& R, const Eigen::Vector3d& t) {
-  for (int r = 0; r < 3; ++r) {
-    std::vector<std::pair<double, std::string>> terms{{1.0, base + "(" + std::to_string(r) + ")"}};
-    for (int i = 0; i < 3; ++i) terms.emplace_back(t(i), at(R, r, i));
-    w.line(out, "(", r, ") = ", linear_combination(terms), ";");
-  }
-}
-
-void emit_forward_kinematics(CodeWriter& w, const EmitContext& c) {
-  const auto& t = c.tree;
+// Loops over the body and frame tables. Written out, one block per body with every constant
+// folded in, forward kinematics was twice as fast alone, and 15 KB of code that the rest of the
+// bundle evicts from the instruction cache: in the bundle the loop is faster.
+void emit_forward_kinematics(CodeWriter& w) {
   w.open("void forward_kinematics(const Configuration& q, Data& d)");
   w.line("d.body_rotation[0] = q.base_rotation;");
   w.line("d.body_position_m[0] = q.base_position_m;");
   w.line("double sine[kNumJoints], cosine[kNumJoints];");
   w.line("joint_sincos(q.joint_positions_rad, sine, cosine);");
-  for (std::size_t i = 1; i < t.topological.size(); ++i) {
-    const int k = t.topological[i];
-    const Body& b = t.bodies[k];
-    w.open("");
-    w.line("// body ", k, ": joint ", b.joint, " moves ", b.link);
-    w.line("const Matrix3& Rp = d.body_rotation[", b.parent, "];");
-    w.line("const double c = cosine[", k - 1, "];");
-    w.line("const double s = sine[", k - 1, "];");
-    emit_rotation_times_constant(w, "Rp", b.parent_X_body.R, "a");
-    w.line("Matrix3& R = d.body_rotation[", k, "];");
-    for (int r = 0; r < 3; ++r) {
-      w.line("R(", r, ", 0) = c * a", r, "0 + s * a", r, "1;");
-      w.line("R(", r, ", 1) = c * a", r, "1 - s * a", r, "0;");
-      w.line("R(", r, ", 2) = a", r, "2;");
-    }
-    emit_point(w, "d.body_position_m[" + std::to_string(k) + "]",
-               "d.body_position_m[" + std::to_string(b.parent) + "]", "Rp", b.parent_X_body.p);
-    w.close();
-  }
-  for (std::size_t f = 0; f < t.frames.size(); ++f) {
-    const Frame& fr = t.frames[f];
-    w.open("");
-    w.line("// frame ", fr.name, " on body ", fr.body);
-    w.line("const Matrix3& Rb = d.body_rotation[", fr.body, "];");
-    emit_rotation_times_constant(w, "Rb", fr.body_X_frame.R, "a");
-    for (int r = 0; r < 3; ++r) {
-      for (int k = 0; k < 3; ++k)
-        w.line("d.frame_rotation[", f, "](", r, ", ", k, ") = a", r, k, ";");
-    }
-    emit_point(w, "d.frame_position_m[" + std::to_string(f) + "]",
-               "d.body_position_m[" + std::to_string(fr.body) + "]", "Rb", fr.body_X_frame.p);
-    w.close();
-  }
+  w.line("// the last body's pose: the next body's parent's, except where the tree branches");
+  w.line("Matrix3 Rp = q.base_rotation;");
+  w.line("Vector3 pp = q.base_position_m;");
+  w.line("int previous = 0;");
+  w.open("for (int i = 1; i < kNumBodies; ++i)");
+  w.line("const int k = kTopologicalOrder[i];");
+  w.line("const BodyTable& b = kBodies[k];");
+  w.open("if (b.parent != previous)");
+  w.line("Rp = d.body_rotation[b.parent];");
+  w.line("pp = d.body_position_m[b.parent];");
+  w.close();
+  w.line("const double* C = b.parent_R_body;  // row-major");
+  w.line("const double* t = b.parent_p_body_m;");
+  w.line("// the joint frame at zero angle, Rp C, then the turn about its z axis");
+  w.line("const Vector3 a0 = C[0] * Rp.col(0) + C[3] * Rp.col(1) + C[6] * Rp.col(2);");
+  w.line("const Vector3 a1 = C[1] * Rp.col(0) + C[4] * Rp.col(1) + C[7] * Rp.col(2);");
+  w.line("const Vector3 a2 = C[2] * Rp.col(0) + C[5] * Rp.col(1) + C[8] * Rp.col(2);");
+  w.line("const double c = cosine[k - 1], s = sine[k - 1];");
+  w.line("pp = pp + t[0] * Rp.col(0) + t[1] * Rp.col(1) + t[2] * Rp.col(2);");
+  w.line("Rp.col(0) = c * a0 + s * a1;");
+  w.line("Rp.col(1) = c * a1 - s * a0;");
+  w.line("Rp.col(2) = a2;");
+  w.line("d.body_rotation[k] = Rp;");
+  w.line("d.body_position_m[k] = pp;");
+  w.line("previous = k;");
+  w.close();
+  w.open("for (int f = 0; f < kNumFrames; ++f)");
+  w.line("const FrameTable& fr = kFrames[f];");
+  w.line("const Matrix3& Rb = d.body_rotation[fr.body];");
+  w.line("const double* C = fr.body_R_frame;  // row-major");
+  w.line("const double* t = fr.body_p_frame_m;");
+  w.line("Matrix3& R = d.frame_rotation[f];");
+  w.line("R.col(0) = C[0] * Rb.col(0) + C[3] * Rb.col(1) + C[6] * Rb.col(2);");
+  w.line("R.col(1) = C[1] * Rb.col(0) + C[4] * Rb.col(1) + C[7] * Rb.col(2);");
+  w.line("R.col(2) = C[2] * Rb.col(0) + C[5] * Rb.col(1) + C[8] * Rb.col(2);");
+  w.line(
+      "d.frame_position_m[f] = d.body_position_m[fr.body] + t[0] * Rb.col(0) + t[1] * Rb.col(1) "
+      "+ t[2] * Rb.col(2);");
+  w.close();
   w.close();
 }
 
@@ -274,7 +256,7 @@ std::string emit_kinematics_source(const EmitContext& c) {
   w.blank();
   w.line("}  // namespace");
   w.blank();
-  emit_forward_kinematics(w, c);
+  emit_forward_kinematics(w);
   w.blank();
   emit_forward_velocities(w);
   w.blank();

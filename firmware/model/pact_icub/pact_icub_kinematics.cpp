@@ -86,30 +86,36 @@ void forward_kinematics(const Configuration& q, Data& d) {
   d.body_position_m[0] = q.base_position_m;
   double sine[kNumJoints], cosine[kNumJoints];
   joint_sincos(q.joint_positions_rad, sine, cosine);
-  // the last body's pose: the next body's parent's, except where the tree branches
-  Matrix3 Rp = q.base_rotation;
-  Vector3 pp = q.base_position_m;
+  // the last body's pose: the next body's parent's, except where the tree branches;
+  // its rotation as three columns (a Matrix3 local was kept in memory, its columns read
+  // across the halves it was written in)
+  Vector3 x = q.base_rotation.col(0), y = q.base_rotation.col(1), z = q.base_rotation.col(2);
+  Vector3 p = q.base_position_m;
   int previous = 0;
   for (int i = 1; i < kNumBodies; ++i) {
     const int k = kTopologicalOrder[i];
     const BodyTable& b = kBodies[k];
     if (b.parent != previous) {
-      Rp = d.body_rotation[b.parent];
-      pp = d.body_position_m[b.parent];
+      x = d.body_rotation[b.parent].col(0);
+      y = d.body_rotation[b.parent].col(1);
+      z = d.body_rotation[b.parent].col(2);
+      p = d.body_position_m[b.parent];
     }
     const double* C = b.parent_R_body;  // row-major
     const double* t = b.parent_p_body_m;
-    // the joint frame at zero angle, Rp C, then the turn about its z axis
-    const Vector3 a0 = C[0] * Rp.col(0) + C[3] * Rp.col(1) + C[6] * Rp.col(2);
-    const Vector3 a1 = C[1] * Rp.col(0) + C[4] * Rp.col(1) + C[7] * Rp.col(2);
-    const Vector3 a2 = C[2] * Rp.col(0) + C[5] * Rp.col(1) + C[8] * Rp.col(2);
+    // the joint frame at zero angle, [x y z] C, then the turn about its z axis
+    const Vector3 a0 = C[0] * x + C[3] * y + C[6] * z;
+    const Vector3 a1 = C[1] * x + C[4] * y + C[7] * z;
+    const Vector3 a2 = C[2] * x + C[5] * y + C[8] * z;
     const double c = cosine[k - 1], s = sine[k - 1];
-    pp = pp + t[0] * Rp.col(0) + t[1] * Rp.col(1) + t[2] * Rp.col(2);
-    Rp.col(0) = c * a0 + s * a1;
-    Rp.col(1) = c * a1 - s * a0;
-    Rp.col(2) = a2;
-    d.body_rotation[k] = Rp;
-    d.body_position_m[k] = pp;
+    p = p + t[0] * x + t[1] * y + t[2] * z;
+    x = c * a0 + s * a1;
+    y = c * a1 - s * a0;
+    z = a2;
+    d.body_rotation[k].col(0) = x;
+    d.body_rotation[k].col(1) = y;
+    d.body_rotation[k].col(2) = z;
+    d.body_position_m[k] = p;
     previous = k;
   }
   for (int f = 0; f < kNumFrames; ++f) {

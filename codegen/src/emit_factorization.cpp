@@ -99,6 +99,15 @@ std::string emit_factorization_source(const EmitContext& c) {
   table("kFirst", start, 6);
   table("kCount", count, 6);
   table("kAncestors", packed, 0);
+  {
+    // M(k, kAncestors[n]) as an index into M's column-major storage: one flat loop fills u
+    std::vector<int> entry;
+    for (int k = 6; k < c.num_dofs(); ++k) {
+      for (int n = 0; n < count[k]; ++n) entry.push_back(k + c.num_dofs() * packed[start[k] + n]);
+    }
+    w.line("// where packed entry n, M(k, kAncestors[n]), is in M's column-major storage");
+    table("kPackedEntry", entry, 0);
+  }
   w.line("constexpr int kNumPacked = ", std::max<std::size_t>(packed.size(), 1), ";");
   w.line("}  // namespace");
   w.blank();
@@ -111,9 +120,8 @@ std::string emit_factorization_source(const EmitContext& c) {
   w.open("for (int k = 6; k < kNumDofs; ++k)");
   w.line("diagonal[k] = M(k, k);");
   w.line("base[k] = M.col(k).head<6>();");
-  w.line("const int first = kFirst[k - 6];");
-  w.line("for (int n = 0; n < kCount[k - 6]; ++n) u[first + n] = M(k, kAncestors[first + n]);");
   w.close();
+  w.line("for (int n = 0; n < kNumPacked; ++n) u[n] = M.data()[kPackedEntry[n]];");
   w.line("Eigen::Matrix<double, 6, 6> S = M.topLeftCorner<6, 6>();  // base block, lower half");
   w.open("for (const int k : kEliminationOrder)");
   w.line("const double r = 1.0 / diagonal[k];");

@@ -13,6 +13,8 @@ constexpr int kEliminationOrder[] = {16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 28,
 constexpr int kFirst[] = {0, 0, 1, 3, 6, 10, 15, 21, 24, 28, 33, 39, 39, 40, 42, 45, 49, 54, 54, 55, 57, 60, 64};
 constexpr int kCount[] = {0, 1, 2, 3, 4, 5, 6, 3, 4, 5, 6, 0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5};
 constexpr int kAncestors[] = {6, 7, 6, 8, 7, 6, 9, 8, 7, 6, 10, 9, 8, 7, 6, 11, 10, 9, 8, 7, 6, 8, 7, 6, 13, 8, 7, 6, 14, 13, 8, 7, 6, 15, 14, 13, 8, 7, 6, 17, 18, 17, 19, 18, 17, 20, 19, 18, 17, 21, 20, 19, 18, 17, 23, 24, 23, 25, 24, 23, 26, 25, 24, 23, 27, 26, 25, 24, 23};
+// where packed entry n, M(k, kAncestors[n]), is in M's column-major storage
+constexpr int kPackedEntry[] = {181, 211, 182, 241, 212, 183, 271, 242, 213, 184, 301, 272, 243, 214, 185, 331, 302, 273, 244, 215, 186, 245, 216, 187, 391, 246, 217, 188, 421, 392, 247, 218, 189, 451, 422, 393, 248, 219, 190, 511, 541, 512, 571, 542, 513, 601, 572, 543, 514, 631, 602, 573, 544, 515, 691, 721, 692, 751, 722, 693, 781, 752, 723, 694, 811, 782, 753, 724, 695};
 constexpr int kNumPacked = 69;
 }  // namespace
 
@@ -25,9 +27,8 @@ void factorize_mass_matrix(Data& d) {
   for (int k = 6; k < kNumDofs; ++k) {
     diagonal[k] = M(k, k);
     base[k] = M.col(k).head<6>();
-    const int first = kFirst[k - 6];
-    for (int n = 0; n < kCount[k - 6]; ++n) u[first + n] = M(k, kAncestors[first + n]);
   }
+  for (int n = 0; n < kNumPacked; ++n) u[n] = M.data()[kPackedEntry[n]];
   Eigen::Matrix<double, 6, 6> S = M.topLeftCorner<6, 6>();  // base block, lower half
   for (const int k : kEliminationOrder) {
     const double r = 1.0 / diagonal[k];

@@ -1,5 +1,6 @@
-// Forward kinematics, velocities, frame Jacobians and dJ*nu: loops over the constant tables
-// (bodies, frames, each frame's joints); every joint turns about the z axis of its body.
+// Forward kinematics, velocities, frame Jacobians and dJ*nu. The first three are loops over the
+// constant tables (bodies, frames, each frame's joints), dJ*nu is written out per frame; every
+// joint turns about the z axis of its body.
 #include "code_writer.hpp"
 #include "emit.hpp"
 

@@ -1,80 +1,75 @@
-// Forward kinematics, velocities, frame Jacobians and dJ*nu, specialized to the model:
-// constant transforms are folded in, zero entries skipped, and every joint turns about z.
+// Forward kinematics, velocities, frame Jacobians and dJ*nu. The first three are loops over the
+// constant tables (bodies, frames, each frame's joints), dJ*nu is written out per frame; every
+// joint turns about the z axis of its body.
 #include "code_writer.hpp"
 #include "emit.hpp"
 
 namespace pact::codegen {
 namespace {
 
-std::string at(const std::string& m, int r, int k) {
-  return m + "(" + std::to_string(r) + ", " + std::to_string(k) + ")";
-}
-
-// out(r, k) = sum_i in(r, i) * C(i, k): a rotation times a constant rotation.
-void emit_rotation_times_constant(CodeWriter& w, const std::string& in, const Eigen::Matrix3d& C,
-                                  const std::string& out_prefix) {
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) {
-      std::vector<std::pair<double, std::string>> terms;
-      for (int i = 0; i < 3; ++i) terms.emplace_back(C(i, k), at(in, r, i));
-      w.line("const double ", out_prefix, r, k, " = ", linear_combination(terms), ";");
-    }
-  }
-}
-
-// out = base + R * t for a constant t (no code for zero entries).
-void emit_point(CodeWriter& w, const std::string& out, const std::string& base,
-                const std::string& R, const Eigen::Vector3d& t) {
-  for (int r = 0; r < 3; ++r) {
-    std::vector<std::pair<double, std::string>> terms{{1.0, base + "(" + std::to_string(r) + ")"}};
-    for (int i = 0; i < 3; ++i) terms.emplace_back(t(i), at(R, r, i));
-    w.line(out, "(", r, ") = ", linear_combination(terms), ";");
-  }
-}
-
-void emit_forward_kinematics(CodeWriter& w, const EmitContext& c) {
-  const auto& t = c.tree;
+// Loops over the body and frame tables. Written out, one block per body with every constant
+// folded in, forward kinematics was twice as fast alone, and 15 KB of code that the rest of the
+// bundle evicts from the instruction cache: in the bundle the loop is faster.
+void emit_forward_kinematics(CodeWriter& w) {
   w.open("void forward_kinematics(const Configuration& q, Data& d)");
   w.line("d.body_rotation[0] = q.base_rotation;");
   w.line("d.body_position_m[0] = q.base_position_m;");
   w.line("double sine[kNumJoints], cosine[kNumJoints];");
   w.line("joint_sincos(q.joint_positions_rad, sine, cosine);");
-  for (std::size_t i = 1; i < t.topological.size(); ++i) {
-    const int k = t.topological[i];
-    const Body& b = t.bodies[k];
-    w.open("");
-    w.line("// body ", k, ": joint ", b.joint, " moves ", b.link);
-    w.line("const Matrix3& Rp = d.body_rotation[", b.parent, "];");
-    w.line("const double c = cosine[", k - 1, "];");
-    w.line("const double s = sine[", k - 1, "];");
-    emit_rotation_times_constant(w, "Rp", b.parent_X_body.R, "a");
-    w.line("Matrix3& R = d.body_rotation[", k, "];");
-    for (int r = 0; r < 3; ++r) {
-      w.line("R(", r, ", 0) = c * a", r, "0 + s * a", r, "1;");
-      w.line("R(", r, ", 1) = c * a", r, "1 - s * a", r, "0;");
-      w.line("R(", r, ", 2) = a", r, "2;");
-    }
-    emit_point(w, "d.body_position_m[" + std::to_string(k) + "]",
-               "d.body_position_m[" + std::to_string(b.parent) + "]", "Rp", b.parent_X_body.p);
-    w.close();
-  }
-  for (std::size_t f = 0; f < t.frames.size(); ++f) {
-    const Frame& fr = t.frames[f];
-    w.open("");
-    w.line("// frame ", fr.name, " on body ", fr.body);
-    w.line("const Matrix3& Rb = d.body_rotation[", fr.body, "];");
-    emit_rotation_times_constant(w, "Rb", fr.body_X_frame.R, "a");
-    for (int r = 0; r < 3; ++r) {
-      for (int k = 0; k < 3; ++k)
-        w.line("d.frame_rotation[", f, "](", r, ", ", k, ") = a", r, k, ";");
-    }
-    emit_point(w, "d.frame_position_m[" + std::to_string(f) + "]",
-               "d.body_position_m[" + std::to_string(fr.body) + "]", "Rb", fr.body_X_frame.p);
-    w.close();
-  }
+  w.line("// the last body's pose: the next body's parent's, except where the tree branches;");
+  w.line("// its rotation as three columns (a Matrix3 local was kept in memory, its columns read");
+  w.line("// across the halves it was written in)");
+  w.line(
+      "Vector3 x = q.base_rotation.col(0), y = q.base_rotation.col(1), z = "
+      "q.base_rotation.col(2);");
+  w.line("Vector3 p = q.base_position_m;");
+  w.line("int previous = 0;");
+  w.open("for (int i = 1; i < kNumBodies; ++i)");
+  w.line("const int k = kTopologicalOrder[i];");
+  w.line("const BodyTable& b = kBodies[k];");
+  w.open("if (b.parent != previous)");
+  w.line("x = d.body_rotation[b.parent].col(0);");
+  w.line("y = d.body_rotation[b.parent].col(1);");
+  w.line("z = d.body_rotation[b.parent].col(2);");
+  w.line("p = d.body_position_m[b.parent];");
+  w.close();
+  w.line("const double* C = b.parent_R_body;  // row-major");
+  w.line("const double* t = b.parent_p_body_m;");
+  w.line("// the joint frame at zero angle, [x y z] C, then the turn about its z axis");
+  w.line("const Vector3 a0 = C[0] * x + C[3] * y + C[6] * z;");
+  w.line("const Vector3 a1 = C[1] * x + C[4] * y + C[7] * z;");
+  w.line("const Vector3 a2 = C[2] * x + C[5] * y + C[8] * z;");
+  w.line("const double c = cosine[k - 1], s = sine[k - 1];");
+  w.line("p = p + t[0] * x + t[1] * y + t[2] * z;");
+  w.line("x = c * a0 + s * a1;");
+  w.line("y = c * a1 - s * a0;");
+  w.line("z = a2;");
+  w.line("d.body_rotation[k].col(0) = x;");
+  w.line("d.body_rotation[k].col(1) = y;");
+  w.line("d.body_rotation[k].col(2) = z;");
+  w.line("d.body_position_m[k] = p;");
+  w.line("previous = k;");
+  w.close();
+  w.open("for (int f = 0; f < kNumFrames; ++f)");
+  w.line("const FrameTable& fr = kFrames[f];");
+  w.line("const Matrix3& Rb = d.body_rotation[fr.body];");
+  w.line("const double* C = fr.body_R_frame;  // row-major");
+  w.line("const double* t = fr.body_p_frame_m;");
+  w.line("Matrix3& R = d.frame_rotation[f];");
+  w.line("R.col(0) = C[0] * Rb.col(0) + C[3] * Rb.col(1) + C[6] * Rb.col(2);");
+  w.line("R.col(1) = C[1] * Rb.col(0) + C[4] * Rb.col(1) + C[7] * Rb.col(2);");
+  w.line("R.col(2) = C[2] * Rb.col(0) + C[5] * Rb.col(1) + C[8] * Rb.col(2);");
+  w.line(
+      "d.frame_position_m[f] = d.body_position_m[fr.body] + t[0] * Rb.col(0) + t[1] * Rb.col(1) "
+      "+ t[2] * Rb.col(2);");
+  w.close();
   w.close();
 }
 
+// The parent's vectors are carried in locals from one body to the next along a chain, and
+// read back from Data only where the chain branches: read straight after the previous
+// iteration stored them, the cross products' unaligned pair loads cannot be forwarded from
+// those stores, a stall per body.
 void emit_forward_velocities(CodeWriter& w) {
   w.open("void forward_velocities(const DofVector& nu, Data& d)");
   w.line("d.nu = nu;");
@@ -82,20 +77,34 @@ void emit_forward_velocities(CodeWriter& w) {
   w.line("d.body_angular_velocity_rad_s[0] = nu.segment<3>(3);");
   w.line("d.body_angular_bias_rad_s2[0].setZero();");
   w.line("d.body_origin_bias_m_s2[0].setZero();");
+  w.line("// the last body's vectors: the next body's parent's, except where the tree branches");
+  w.line("Vector3 wp = nu.segment<3>(3), vp = nu.head<3>(), ap = Vector3::Zero(), bp = ap;");
+  w.line("int previous = 0;");
   w.open("for (int i = 1; i < kNumBodies; ++i)");
   w.line("const int k = kTopologicalOrder[i];");
   w.line("const int p = kBodies[k].parent;");
-  w.line("const Vector3& wp = d.body_angular_velocity_rad_s[p];");
+  w.open("if (p != previous)");
+  w.line("wp = d.body_angular_velocity_rad_s[p];");
+  w.line("vp = d.body_origin_velocity_m_s[p];");
+  w.line("ap = d.body_angular_bias_rad_s2[p];");
+  w.line("bp = d.body_origin_bias_m_s2[p];");
+  w.close();
   w.line("const Vector3 z = d.body_rotation[k].col(2);");
   w.line("const double qd = nu(k + 5);");
   w.line("const Vector3 r = d.body_position_m[k] - d.body_position_m[p];");
-  w.line("d.body_origin_velocity_m_s[k] = d.body_origin_velocity_m_s[p] + wp.cross(r);");
-  w.line("d.body_origin_bias_m_s2[k] =");
-  w.line(
-      "    d.body_origin_bias_m_s2[p] + d.body_angular_bias_rad_s2[p].cross(r) + "
-      "wp.cross(wp.cross(r));");
-  w.line("d.body_angular_bias_rad_s2[k] = d.body_angular_bias_rad_s2[p] + wp.cross(z) * qd;");
-  w.line("d.body_angular_velocity_rad_s[k] = wp + z * qd;");
+  w.line("const Vector3 v = vp + wp.cross(r);");
+  w.line("const Vector3 b = bp + ap.cross(r) + wp.cross(wp.cross(r));");
+  w.line("const Vector3 a = ap + wp.cross(z) * qd;");
+  w.line("const Vector3 wk = wp + z * qd;");
+  w.line("d.body_origin_velocity_m_s[k] = v;");
+  w.line("d.body_origin_bias_m_s2[k] = b;");
+  w.line("d.body_angular_bias_rad_s2[k] = a;");
+  w.line("d.body_angular_velocity_rad_s[k] = wk;");
+  w.line("wp = wk;");
+  w.line("vp = v;");
+  w.line("ap = a;");
+  w.line("bp = b;");
+  w.line("previous = k;");
   w.close();
   w.close();
 }
@@ -256,7 +265,7 @@ std::string emit_kinematics_source(const EmitContext& c) {
   w.blank();
   w.line("}  // namespace");
   w.blank();
-  emit_forward_kinematics(w, c);
+  emit_forward_kinematics(w);
   w.blank();
   emit_forward_velocities(w);
   w.blank();

@@ -74,7 +74,9 @@ struct BaseOrientationTask {
 
 // A joint-torque feedback on the pelvis's tilt once standing, added to the QP's answer, whose
 // sole, torque and range limits hold for the sum. Pitch: each hip pitch gets stiffness * u and
-// the torso pitch -stiffness * u, u = -(pitch + damping * pitch rate), both turning the pelvis
+// the torso pitch -stiffness * u, u = -(pitch error + damping * its rate), the error from the
+// pelvis's reference (upright, reached from the tilt at the start along the tasks' ramp; the
+// base-orientation task's reference too), both turning the pelvis
 // against the chest; roll likewise on the hip and torso roll joints; and the torso's yaw joint
 // a PD toward zero. The base-orientation and posture tasks alone leave the pelvis where it is:
 // the accelerations they ask for are met in the coupled model, whose bar gives way where the
@@ -134,16 +136,19 @@ struct ContactModel {
   double grip_damping_Nm_s_rad = 0.3;
   // Seated, the feet rest on the floor beside the thighs on the seat.
   bool seated_on_feet_too = true;
-  // On the feet the grips are rigid rows (still starting from their readings where the rigid
-  // model leaves a force undetermined). Modelled compliant there, the grip's force is its
-  // one-tick-old reading plus (K h^2 + C h) = 0.18 kg times the hand's acceleration: nearly
-  // all reading, which the law answers within the tick, and with the arms driven from the feet
-  // that loop rang at 250-500 Hz (the ankle rolls' torque 1.3 N m from tick to tick, 0.2 with
-  // rigid grips; the soles' force 1.5 N against 0.14; docs/controller.md). Over the law's time
-  // scale the grip, whose spring and damper settle a forearm within 5 ms, is rigid anyway.
-  // Seated the arms hang from a body the seat holds, and the same loop is calm (rigid grips
-  // there made the pull's chatter 30 % larger).
-  bool rigid_grips_on_feet = true;
+  // On the feet the model is the design note's: every contact rigid, none starting from its
+  // sensor's reading (the interaction then follows from the partner's measured torques, as in
+  // the paper). There the readings close a loop through the law within the tick: a compliant
+  // grip's force is its one-tick-old reading plus (K h^2 + C h) = 0.18 kg times the hand's
+  // acceleration, and a rigid row's undetermined part (the closed chain's internal force, feet
+  // to hands to bar) is the reading itself; the law answers each reading at once, and with the
+  // arms driven from the feet the torques rang at 250-500 Hz (ankle rolls 1.3 N m from tick to
+  // tick with compliant grips; 1-5 N m once standing with rigid grips read, growing with sensor
+  // noise until a sensor limit tripped at 13-15 s). Open loop the readings predict the hands
+  // better on the feet (docs/simulation.md); over the law's time scale the grips, whose spring
+  // and damper settle a forearm within 5 ms, are rigid. Seated the loop is calm (the arms hang
+  // from a body the seat holds) and the readings carry the seat's squeeze, so they stay.
+  bool design_note_on_feet = true;
   // The contacts start from their sensors' readings (CoupledDynamics::update). Off: the design
   // note's rigid model, for a bench whose wrench readings are mostly solver error.
   bool from_sensors = true;
@@ -152,6 +157,14 @@ struct ContactModel {
     ContactModel m = *this;
     m.grip_stiffness_N_m = m.grip_damping_N_s_m = 0.0;
     m.grip_stiffness_Nm_rad = m.grip_damping_Nm_s_rad = 0.0;
+    return m;
+  }
+
+  // The model on the feet: this one, or with design_note_on_feet rigid and without readings.
+  ContactModel on_feet() const noexcept {
+    if (!design_note_on_feet) return *this;
+    ContactModel m = with_rigid_grips();
+    m.from_sensors = false;
     return m;
   }
 

@@ -76,6 +76,10 @@ class SitToStandController {
   // the grasps of the bar, the robot's thighs or soles (and both, seated on m's feet too). The
   // controller's own are those of its config's ContactModel.
   ContactSet scene_contacts(const ContactModel& m) const noexcept;
+  // m as the contacts now use it: on the feet, m.on_feet().
+  ContactModel contact_model_now(const ContactModel& m) const noexcept {
+    return robot_contacts_ == RobotContacts::kFeet ? m.on_feet() : m;
+  }
 
  private:
   void control(const Sensors& s, double dt_s, Commands& cmd) noexcept;
@@ -99,8 +103,13 @@ class SitToStandController {
                      const JointsR& weight_inv, JointsR& tau) noexcept;
 
   // The pelvis's roll and pitch accelerations (rows of the base's acceleration map, world
-  // axes) toward -k angle - d rate, as a least-squares term |h^T tau + a0 - target|^2 w.
-  void add_base_orientation_task(Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept;
+  // axes) toward -k (angle - ref) - d (rate - ref rate), ref = pelvis_reference_ at t_s, as a
+  // least-squares term |h^T tau + a0 - target|^2 w.
+  void add_base_orientation_task(double t_s, Eigen::Matrix<double, kNR, kNR>& P,
+                                 JointsR& q) const noexcept;
+
+  // The pelvis's roll and pitch (rad): its z axis turned about world x and y.
+  Eigen::Vector2d base_tilt_rad() const noexcept;
 
   // The torso's and legs' accelerations (rows of the joints' acceleration map) toward the
   // posture's PD, each as |M_jj (h_j^T tau + a0_j - target_j)|^2 w: see StandingPostureTask.
@@ -195,6 +204,7 @@ class SitToStandController {
   Eigen::Matrix<double, ModelH::kNumDofs, 1> bar_share_;  // bar_share_on_partner, this tick
   RobotContacts robot_contacts_ = RobotContacts::kUpperLegs;
   MinJerk<kNR> posture_reference_;
+  MinJerk<2> pelvis_reference_;  // the pelvis's roll and pitch once standing (rad)
   JointsR kp_, torque_limit_;
   std::array<bool, kNR> arm_joint_{};  // shoulders and elbows
   std::uint32_t faults_ = 0;

@@ -100,7 +100,7 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
   // measured hand wrenches as a known force.
   JointsH tau_H;
   for (int j = 0; j < kNH; ++j) tau_H(j) = s.partner.joints[j].torque_Nm;
-  const bool from_sensors = config_.contact_model.from_sensors;
+  const bool from_sensors = contact_model_now(config_.contact_model).from_sensors;
   if (config_.mode == ControlMode::kRobotOnly) {
     ContactSet own;
     for (int i = 0; i < contacts_.count(); ++i) {
@@ -122,7 +122,16 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
   Vector6 b_H, c;
   coupled_.set_partner_torques(tau_H);
   coupled_.robot_momentum_task(A, b_H, c);
+  const bool was_standing = standing_;
   standing_ = standing_after_lift(s.time_s);
+  if (standing_ && !was_standing) {
+    // The pelvis's reference goes from its tilt now to upright along a minimum-jerk path over
+    // the tasks' ramp, as every reference here moves: the lift ends with the pelvis still
+    // 30-35 degrees forward, and a step to upright righted it faster than the CoM could follow
+    // (with 5 % mass error seeds 5, 6 and 16 fell back over their heels).
+    pelvis_reference_.start(base_tilt_rad(), Eigen::Vector2d::Zero(), s.time_s,
+                            config_.standing_tasks_ramp_s);
+  }
   standing_ramp_ =
       standing_ ? standing_task_ramp(s.time_s - standing_start_s(), config_.standing_tasks_ramp_s)
                 : 0.0;
@@ -229,7 +238,7 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
   q -= w_posture.cwiseProduct(tau_0);
 
   coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_, qp_base_H_, qp_base_a0_);
-  if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(P, q);
+  if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(s.time_s, P, q);
   if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, posture, P, q);
   // The QP plans tau without the offset (its costs are as they were) and its limits bind the
   // sum tau + offset: the wrenches' and joint accelerations' free terms take the offset's.
@@ -267,16 +276,15 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
 
 template <typename ModelH, typename ModelR>
 inline void SitToStandController<ModelH, ModelR>::add_base_orientation_task(
-    Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept {
+    double t_s, Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept {
   const BaseOrientationTask& g = config_.base_orientation;
-  const Eigen::Matrix3d& R = robot_estimator_.configuration().base_rotation;
   const Eigen::Vector3d omega = robot_estimator_.velocity().template segment<3>(3);
-  // The base's z axis in the world, (R02, R12, R22): turned about world x by the roll and
-  // about world y by the pitch.
-  const double angle_rad[2] = {std::atan2(-R(1, 2), R(2, 2)), std::atan2(R(0, 2), R(2, 2))};
+  const Eigen::Vector2d angle_rad = base_tilt_rad();
+  const auto ref = pelvis_reference_.sample(t_s);
   for (int k = g.roll ? 0 : 1; k < 2; ++k) {
     const JointsR h = qp_base_H_.row(3 + k).transpose();
-    const double target = -g.stiffness_1_s2 * angle_rad[k] - g.damping_1_s * omega(k);
+    const double target = -g.stiffness_1_s2 * (angle_rad(k) - ref.position(k)) -
+                          g.damping_1_s * (omega(k) - ref.velocity(k));
     const double w = standing_ramp_ * g.weight;
     P.noalias() += w * h * h.transpose();
     q.noalias() += w * (qp_base_a0_(3 + k) - target) * h;
@@ -288,19 +296,19 @@ inline void SitToStandController<ModelH, ModelR>::pelvis_tilt_torque(
     const Sensors& s, JointsR& offset) const noexcept {
   using J = typename ModelR::Joint;
   const PelvisTiltFeedback& g = config_.pelvis_tilt_feedback;
-  const Eigen::Matrix3d& R = robot_estimator_.configuration().base_rotation;
   const Eigen::Vector3d omega = robot_estimator_.velocity().template segment<3>(3);
-  // The angles of add_base_orientation_task: the base's z axis turned about world x and y.
-  const double roll_rad = std::atan2(-R(1, 2), R(2, 2));
-  const double pitch_rad = std::atan2(R(0, 2), R(2, 2));
+  // The angles and the reference of add_base_orientation_task.
+  const auto ref = pelvis_reference_.sample(s.time_s);
+  const Eigen::Vector2d e_rad = base_tilt_rad() - ref.position;
+  const Eigen::Vector2d de_rad_s = omega.template head<2>() - ref.velocity;
   const double k = standing_ramp_ * g.stiffness_Nm_rad;
-  const double u_pitch = k * (-pitch_rad - g.damping_s * omega(1));
+  const double u_pitch = k * (-e_rad(1) - g.damping_s * de_rad_s(1));
   offset(static_cast<int>(J::l_hip_pitch)) += u_pitch;
   offset(static_cast<int>(J::r_hip_pitch)) += u_pitch;
   offset(static_cast<int>(J::torso_pitch)) -= u_pitch;
   if (g.roll) {
     // The signs that held in the plant; with each of the three other sets tried it fell.
-    const double u_roll = k * (-roll_rad - g.damping_s * omega(0));
+    const double u_roll = k * (-e_rad(0) - g.damping_s * de_rad_s(0));
     offset(static_cast<int>(J::l_hip_roll)) -= u_roll;
     offset(static_cast<int>(J::r_hip_roll)) -= u_roll;
     offset(static_cast<int>(J::torso_roll)) += u_roll;
@@ -332,6 +340,14 @@ inline void SitToStandController<ModelH, ModelR>::add_standing_posture_task(
 template <typename ModelH, typename ModelR>
 inline double SitToStandController<ModelH, ModelR>::standing_start_s() const noexcept {
   return machine_.state_entry_time_s() + machine_.parameters().com_duration_s;
+}
+
+template <typename ModelH, typename ModelR>
+inline Eigen::Vector2d SitToStandController<ModelH, ModelR>::base_tilt_rad() const noexcept {
+  const Eigen::Matrix3d& R = robot_estimator_.configuration().base_rotation;
+  // The base's z axis in the world, (R02, R12, R22): turned about world x by the roll and
+  // about world y by the pitch.
+  return Eigen::Vector2d(std::atan2(-R(1, 2), R(2, 2)), std::atan2(R(0, 2), R(2, 2)));
 }
 
 template <typename ModelH, typename ModelR>
@@ -577,12 +593,12 @@ inline ContactSet SitToStandController<ModelH, ModelR>::scene_contacts(
   set.add_partner_environment(static_cast<int>(FH::l_sole));
   set.add_partner_environment(static_cast<int>(FH::r_sole));
   const bool feet = robot_contacts_ == RobotContacts::kFeet;
-  const ContactModel grips = feet && m.rigid_grips_on_feet ? m.with_rigid_grips() : m;
-  for (int i = 0; i < grasps_.count(); ++i) set.add(with_contact_model<ModelR>(grasps_[i], grips));
+  const ContactModel model = contact_model_now(m);
+  for (int i = 0; i < grasps_.count(); ++i) set.add(with_contact_model<ModelR>(grasps_[i], model));
   auto add_robot = [&](FR f) {
     Contact c;
     c.robot_frame = static_cast<int>(f);
-    set.add(with_contact_model<ModelR>(c, m));
+    set.add(with_contact_model<ModelR>(c, model));
   };
   if (!feet) {
     add_robot(FR::l_upper_leg_contact);

@@ -250,12 +250,12 @@ TEST(ControllerTickQp, OnTheFeetTheQpKeepsEachSoleInsideItsFrictionAndCopLimits)
 }
 
 // Seated the grips are compliant (their force mostly the hands' readings); on the feet they are
-// rigid rows (ContactModel::rigid_grips_on_feet: the compliant grip's reading loop rang there).
-TEST(ControllerTickQp, TheGripsAreCompliantSeatedAndRigidOnTheFeet) {
+// rigid rows (ContactModel::design_note_on_feet: the readings' loop through the law rang there).
+TEST(ControllerTickQp, SeatedTheGripsAreCompliantAndReadOnTheFeetRigidAndUnread) {
   using pact::firmware::ContactKind;
   for (bool rigid_on_feet : {true, false}) {
     pact::firmware::ControllerConfig config;
-    config.contact_model.rigid_grips_on_feet = rigid_on_feet;
+    config.contact_model.design_note_on_feet = rigid_on_feet;
     const auto owned = std::make_unique<Controller>(config);
     Controller& controller = *owned;
     ASSERT_TRUE(controller.init(seated_frame(0.0)));
@@ -278,11 +278,14 @@ TEST(ControllerTickQp, TheGripsAreCompliantSeatedAndRigidOnTheFeet) {
     bool rigid = false, compliant = false;
     ASSERT_EQ(grips(rigid, compliant), 2);
     EXPECT_TRUE(compliant);
+    EXPECT_TRUE(controller.contact_model_now(config.contact_model).from_sensors);
     int on_feet = 0;
     run_onto_the_feet(controller, cmd, status, [&] {
       ASSERT_EQ(grips(rigid, compliant), 2);
       EXPECT_EQ(rigid, rigid_on_feet);
       EXPECT_EQ(compliant, !rigid_on_feet);
+      // and no contact starts from its reading
+      EXPECT_EQ(controller.contact_model_now(config.contact_model).from_sensors, !rigid_on_feet);
       ++on_feet;
     });
     EXPECT_GT(on_feet, 100);

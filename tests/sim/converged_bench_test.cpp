@@ -86,6 +86,16 @@ TEST(ConvergedBench, WithSensorNoiseItStandsToo) {
   expect_standing(pact::demo::run_sit_to_stand(noisy), "noise");
 }
 
+// 5 % mass error, seed 5: the lift ends with the pelvis 30-35 degrees forward; with the
+// pelvis's reference a step to upright the standing tasks righted it faster than the CoM could
+// follow and the robot fell back at 9.5 s (the reference's minimum-jerk path).
+TEST(ConvergedBench, WithFivePercentMassErrorSeedFiveItStands) {
+  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.robot_mass_error_seed = 5;
+  expect_standing(pact::demo::run_sit_to_stand(o), "mass error seed 5");
+}
+
 // A partner that holds the bar still, or pushes, never starts the move, and the robot stays
 // seated and balanced: no transition on sensor noise.
 TEST(ConvergedBench, APassiveOrOpposingPartnerLeavesTheRobotSeatedAndBalanced) {

@@ -47,10 +47,11 @@ class ModelAlternatives {
     firmware::ContactReadings readings;
     firmware::read_contacts<ModelR>(set, robot, *dR, period_s, readings);
     // As the controller: from the sensors, the bar's share of the partner's hand forces too.
-    const bool share = m.from_sensors && bar_share_from_readings;
+    const bool read = c.contact_model_now(m).from_sensors;  // on the feet, as m.on_feet()
+    const bool share = read && bar_share_from_readings;
     Eigen::Matrix<double, ModelH::kNumDofs, 1> bar_share;
     if (share) bar_share = firmware::bar_share_on_partner<ModelH>(set, partner, *dH, readings);
-    coupled_->update(set, *dH, *dR, nullptr, m.from_sensors ? &readings : nullptr,
+    coupled_->update(set, *dH, *dR, nullptr, read ? &readings : nullptr,
                      share ? &bar_share : nullptr);
     Eigen::Matrix<double, kNH, 1> tau_H;
     for (int j = 0; j < kNH; ++j) tau_H(j) = partner.joints[j].torque_Nm;

@@ -36,8 +36,8 @@ struct ModelPrediction {
 // contacts modelled other ways on the same tick (model_alternatives.hpp).
 inline constexpr int kModelCheckModels = 5;
 inline constexpr std::array<const char*, kModelCheckModels> kModelCheckModelNames = {
-    "the controller's model (grips compliant seated and rigid on the feet, the bar's share of "
-    "the partner's hands; rigid "
+    "the controller's model (seated: compliant grips, the bar's share of the partner's hands; "
+    "on the feet the design note's; rigid "
     "soles and thighs, the feet too when seated)",
     "every contact compliant (soles and thighs with the bench's contact material)",
     "rigid contacts, seated on the thighs alone (the design note's)",

@@ -216,7 +216,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   firmware::ContactModel compliant_scene = cc.contact_model;
   compliant_scene.point_stiffness_N_m = pc.contact.stiffness_N_m;
   compliant_scene.point_damping_N_s_m = pc.contact.damping_N_s_m;
-  compliant_scene.rigid_grips_on_feet = false;
+  compliant_scene.design_note_on_feet = false;
   const firmware::ContactModel design_note = firmware::ContactModel::design_note();
   const firmware::EndStopModel robot_stops_held{};
   // The partner's hand frames and their positions a tick ago and now, for the model check.

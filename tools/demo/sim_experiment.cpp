@@ -85,10 +85,10 @@ void adapt_to_scene(SimExperiment& e, const ExperimentOptions& o) {
   st.feet_loaded_threshold_N = 80.0;
   st.states[3].com_delta_m.z() = 0.16;
   if (o.force_filter_s >= 0.0) st.force_filter_time_constant_s = o.force_filter_s;
-  // The QP's friction pyramid at half the plant's 1/3: the model's tangential forces on the soles
-  // are off by tens of newtons (the bar's interaction is mispredicted, docs/simulation.md), and
-  // at 0.3 the anchor sole slid 2.3 cm during the lift. The kinematic base estimate cannot see
-  // that: the robot ended 2.4 cm behind where it estimated itself, leaning on the chair.
+  // The QP's friction pyramid at half the plant's 1/3, a value found on the earlier bench (at 0.3
+  // its anchor sole slid 2.3 cm during the lift, which the kinematic base estimate cannot see).
+  // On the converged bench it is still needed: at 0.3, 10 of the robustness table's first 11
+  // cases fall as the standing tasks start (docs/simulation.md).
   e.controller.qp.friction_coefficient = 0.15;
 }
 

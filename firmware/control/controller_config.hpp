@@ -153,6 +153,7 @@ struct ContactModel {
   // note's rigid model, for a bench whose wrench readings are mostly solver error.
   bool from_sensors = true;
 
+  // This model with the grips rigid.
   ContactModel with_rigid_grips() const noexcept {
     ContactModel m = *this;
     m.grip_stiffness_N_m = m.grip_damping_N_s_m = 0.0;
@@ -170,10 +171,8 @@ struct ContactModel {
 
   // Every contact rigid (the design note's model), the feet seated too.
   static ContactModel rigid() noexcept {
-    ContactModel m;
+    ContactModel m = ContactModel{}.with_rigid_grips();
     m.point_stiffness_N_m = m.point_damping_N_s_m = 0.0;
-    m.grip_stiffness_N_m = m.grip_damping_N_s_m = 0.0;
-    m.grip_stiffness_Nm_rad = m.grip_damping_Nm_s_rad = 0.0;
     return m;
   }
 

@@ -198,8 +198,9 @@ class SitToStandController {
   typename ModelH::Data dH_;
   CoupledDynamics<ModelH, ModelR> coupled_;
   typename CoupledDynamics<ModelH, ModelR>::RowsVector wrenches_;
-  ContactSet grasps_;    // the mutual contacts made at init, rigid
-  ContactSet contacts_;  // the scene_contacts of config_.contact_model
+  ContactSet grasps_;          // the mutual contacts made at init, rigid
+  ContactSet contacts_;        // the scene_contacts of config_.contact_model
+  bool reads_sensors_ = true;  // contact_model_now(config_.contact_model).from_sensors
   ContactReadings readings_;
   Eigen::Matrix<double, ModelH::kNumDofs, 1> bar_share_;  // bar_share_on_partner, this tick
   RobotContacts robot_contacts_ = RobotContacts::kUpperLegs;

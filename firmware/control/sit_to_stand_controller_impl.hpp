@@ -100,7 +100,7 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
   // measured hand wrenches as a known force.
   JointsH tau_H;
   for (int j = 0; j < kNH; ++j) tau_H(j) = s.partner.joints[j].torque_Nm;
-  const bool from_sensors = contact_model_now(config_.contact_model).from_sensors;
+  const bool from_sensors = reads_sensors_;
   if (config_.mode == ControlMode::kRobotOnly) {
     ContactSet own;
     for (int i = 0; i < contacts_.count(); ++i) {
@@ -539,7 +539,7 @@ inline void SitToStandController<ModelH, ModelR>::step_state_machine(const Senso
   const StateParameters& p = machine_.parameters();
   if (p.contacts == RobotContacts::kFeet && robot_contacts_ != RobotContacts::kFeet) {
     set_robot_contacts(RobotContacts::kFeet);
-    // The soles are flat on level ground: the new anchor's roll and pitch are zero, not what
+    // The soles are flat on level ground: the sole anchor's roll and pitch are zero, not what
     // the thigh-anchored estimate accumulated (the thighs roll on the seat's edge, which the
     // thigh anchor cannot see: 3.7 degrees of sole pitch at the transfer, 2.2 cm of CoM).
     robot_estimator_.reanchor(FR::l_sole, dR_, AnchorOrientation::kLevel);
@@ -580,6 +580,7 @@ template <typename ModelH, typename ModelR>
 inline void SitToStandController<ModelH, ModelR>::set_robot_contacts(RobotContacts which) noexcept {
   robot_contacts_ = which;
   contacts_ = scene_contacts(config_.contact_model);
+  reads_sensors_ = contact_model_now(config_.contact_model).from_sensors;
   qp_last_valid_ = false;   // a torque held from other contacts would be stale
   qp_.forget_warm_start();  // and an active set of other rows
 }

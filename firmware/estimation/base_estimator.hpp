@@ -22,7 +22,7 @@
 
 namespace pact::firmware {
 
-// How reanchor takes the new anchor's world orientation.
+// How reanchor takes the next anchor's world orientation.
 enum class AnchorOrientation : unsigned char {
   kFromEstimate,  // as the current estimate has it: no jump anywhere
   kLevel,         // flat on level ground: z up, the estimate's heading
@@ -91,7 +91,7 @@ class BaseEstimator {
   // continuous across the switch. configuration() and velocity() are left as they are; the next
   // update holds that anchor still. Returns false, changing nothing (but `d`), without a
   // current estimate (no successful update since init) or for an unknown frame.
-  // kLevel: the new anchor is known to lie flat on level ground (a sole on the floor), so its z
+  // kLevel: the next anchor is known to lie flat on level ground (a sole on the floor), so its z
   // axis is the world's and only its heading is taken from the estimate; the base then turns
   // by the estimate's tilt error at the switch (the old anchor's unseen roll on the seat edge),
   // its position continuous at the anchor.

@@ -153,39 +153,29 @@ class CoupledDynamics {
   // Everything R's torques do, as affine maps at the partner torques of set_partner_torques:
   // the contact wrenches f* = G2 tau_R + f_free, R's joint accelerations dds = H tau_R + a0
   // and its base's acceleration dnu_base = H_base tau_R + a0_base (mixed representation:
-  // linear, then angular; from M_R dnu = B_R tau_R + Q_R^T f* - h_R). One mass matrix solve
-  // per joint twice and a Gamma solve on kNR columns: for the QP on the feet.
+  // linear, then angular; from M_R dnu = B_R tau_R + Q_R^T f* - h_R). For the QP on the feet.
+  //
+  // With C = Q_R M_R^-1 (rows x DoFs), G2 = -Gamma^-1 C B_R, and the accelerations' map
+  // M_R^-1 (B_R + Q_R^T G2) = M_R^-1 B_R + C^T G2, because M_R is symmetric: M_R^-1 once, on
+  // all its columns (five six-column solves), and no second solve through the contacts'
+  // columns (M_R^-1 Q_R^T G2 would be four more, on the 23 columns of G2).
   void robot_torque_maps(RowsBy<kNR>& G2, RowsVector& f_free, Eigen::Matrix<double, kNR, kNR>& H,
                          JointsR& a0, Eigen::Matrix<double, 6, kNR>& H_base,
                          Eigen::Matrix<double, 6, 1>& a0_base) const noexcept {
-    // X = M_R^-1 B_R, the joint columns of M_R^-1.
-    Eigen::Matrix<double, kNvR, kNR> X = Eigen::Matrix<double, kNvR, kNR>::Zero();
-    X.template bottomRows<kNR>().setIdentity();
-    solve_mass_matrix_in_place(*dR_, X);
-    // G2 = -Gamma^-1 Q_R X, the rows of contacts without R zero before the solve.
-    G2.resize(rows(), kNR);
-    for (int i = 0; i < contacts_.count(); ++i) {
-      if (contacts_[i].involves_robot()) {
-        G2.template middleRows<6>(6 * i).noalias() = -QR_.template middleRows<6>(6 * i) * X;
-      } else {
-        G2.template middleRows<6>(6 * i).setZero();
-      }
-    }
+    Eigen::Matrix<double, kNvR, kNvR> Minv = Eigen::Matrix<double, kNvR, kNvR>::Identity();
+    solve_mass_matrix_in_place(*dR_, Minv);
+    // C = Q_R M_R^-1; the rows of contacts without R are zero in Q_R, so in C.
+    RowsBy<kNvR> C(rows(), kNvR);
+    C.noalias() = QR_ * Minv;
+    G2 = -C.template rightCols<kNR>();
     solve_gamma(G2);
-    // X += M_R^-1 Q_R^T G2.
-    Eigen::Matrix<double, kNvR, kNR> Y = Eigen::Matrix<double, kNvR, kNR>::Zero();
-    for (int i = 0; i < contacts_.count(); ++i) {
-      if (!contacts_[i].involves_robot()) continue;
-      Y.noalias() +=
-          QR_.template middleRows<6>(6 * i).transpose() * G2.template middleRows<6>(6 * i);
-    }
-    solve_mass_matrix_in_place(*dR_, Y);
-    X += Y;
-    H = X.template bottomRows<kNR>();
-    H_base = X.template topRows<6>();
+    H = Minv.template bottomRightCorner<kNR, kNR>();
+    H.noalias() += C.template rightCols<kNR>().transpose() * G2;
+    H_base = Minv.template topRightCorner<6, kNR>();
+    H_base.noalias() += C.template leftCols<6>().transpose() * G2;
     wrenches_from_push(partner_push_, JointsR::Zero(), f_free);
-    DofsR y = QR_.transpose() * f_free;
-    ModelR::solve_mass_matrix(*dR_, y.data());
+    DofsR y;
+    y.noalias() = C.transpose() * f_free;
     y -= uR_;
     a0 = y.template tail<kNR>();
     a0_base = y.template head<6>();
@@ -427,11 +417,12 @@ class CoupledDynamics {
     dnu -= u;
   }
 
-  // X <- M_R^-1 X for kNR right-hand sides, six per generated solve.
+  // X <- M_R^-1 X for X's Cols right-hand sides, six per generated solve.
+  template <int Cols>
   static void solve_mass_matrix_in_place(const typename ModelR::Data& d,
-                                         Eigen::Matrix<double, kNvR, kNR>& X) noexcept {
-    for (int j0 = 0; j0 < kNR; j0 += 6) {
-      const int n = std::min(6, kNR - j0);
+                                         Eigen::Matrix<double, kNvR, Cols>& X) noexcept {
+    for (int j0 = 0; j0 < Cols; j0 += 6) {
+      const int n = std::min(6, Cols - j0);
       Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor> block =
           Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor>::Zero();
       block.leftCols(n) = X.middleCols(j0, n);

@@ -1,4 +1,5 @@
-# Tests: GoogleTest, one ctest label per capability (codegen, controller, sim, rt, cross, can).
+# Tests: GoogleTest, one ctest label per capability (codegen, controller, sim, rt, cross, can),
+# and the benchmark tables' script (bench, Python).
 if(CMAKE_CROSSCOMPILING)
   # GoogleTest for the target, built from Debian's sources (googletest package) with the cross
   # compiler (it defines GTest::gtest_main itself); every test of a cross build also carries the label `cross`.

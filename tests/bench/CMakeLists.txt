@@ -11,3 +11,9 @@ add_executable(bench_tick tick_bench.cpp)
 target_include_directories(bench_tick PRIVATE ../support)
 target_link_libraries(bench_tick PRIVATE pact_firmware benchmark::benchmark Threads::Threads
   pact_warnings)
+
+# The script that writes docs/benchmarks.md's tables from the programs' JSON, on fixed inputs.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bench.tables_from_json
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench_tables_test.py)
+set_tests_properties(bench.tables_from_json PROPERTIES LABELS bench)

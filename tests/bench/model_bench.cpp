@@ -93,7 +93,7 @@ void reference_bundle(Fixture& f) {
     Fixture& f = fixture();            \
     run(state, [&] { body; });         \
   }                                    \
-  BENCHMARK(name)->Repetitions(7)->ReportAggregatesOnly(true)->MinTime(0.05)
+  BENCHMARK(name)->Repetitions(7)->DisplayAggregatesOnly(true)->MinTime(0.05)
 
 // name pairs: generated/<fn> and reference/<fn>
 PACT_BENCH(generated_forward_kinematics, m::forward_kinematics(f.q, f.d));

@@ -120,7 +120,7 @@ void controller_tick(benchmark::State& state) {
   });
   if (f.status.faults != 0) state.SkipWithError("controller faulted");
 }
-BENCHMARK(controller_tick)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(1.0);
+BENCHMARK(controller_tick)->Repetitions(5)->DisplayAggregatesOnly(true)->MinTime(1.0);
 
 // The tick standing, where the QP on the feet runs with the standing tasks: driven there with
 // synthetic frames (onto_the_feet.hpp), 10 s of ticks, then timed further on; with and without
@@ -159,11 +159,11 @@ void controller_tick_standing(benchmark::State& state, bool feedback) {
 }
 BENCHMARK_CAPTURE(controller_tick_standing, with_tilt_feedback, true)
     ->Repetitions(5)
-    ->ReportAggregatesOnly(true)
+    ->DisplayAggregatesOnly(true)
     ->MinTime(1.0);
 BENCHMARK_CAPTURE(controller_tick_standing, without_tilt_feedback, false)
     ->Repetitions(5)
-    ->ReportAggregatesOnly(true)
+    ->DisplayAggregatesOnly(true)
     ->MinTime(1.0);
 
 void naive_dense(benchmark::State& state) {
@@ -174,7 +174,7 @@ void naive_dense(benchmark::State& state) {
     naive_tick(f);
   });
 }
-BENCHMARK(naive_dense)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(1.0);
+BENCHMARK(naive_dense)->Repetitions(5)->DisplayAggregatesOnly(true)->MinTime(1.0);
 
 // Stack of one tick: run it on a thread whose own stack is painted, then find the deepest
 // byte it overwrote.

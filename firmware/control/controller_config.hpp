@@ -43,6 +43,7 @@ struct SensorLimits {                // beyond these a finite value is still imp
   double joint_torque_Nm = 500.0;
   double force_N = 5000.0;
   double moment_Nm = 500.0;
+  double gyro_rad_s = 35.0;  // an iCub-class MEMS gyro's range, 2000 deg/s
 };
 
 // Where a sole's centre of pressure may lie, in its sole frame (design note, section 5).

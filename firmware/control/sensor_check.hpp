@@ -51,6 +51,20 @@ std::uint32_t check_sensors(const hal::AgentSensors<kJoints>& s, const SensorLim
       }
     }
   }
+  // The IMU when it reports (the controller takes the base's rate from its gyro; one that
+  // stops reporting is its fault, SitToStandController::estimate).
+  const hal::ImuSample& imu = s.imu;
+  if (imu.valid) {
+    if (imu.fault_word != hal::kDeviceOk) faults |= kFaultDevice;
+    for (int k = 0; k < 3; ++k) {
+      const double w = imu.angular_velocity_rad_s[k];
+      if (!std::isfinite(w)) {
+        faults |= kFaultSensorNonFinite;
+      } else if (std::abs(w) > lim.gyro_rad_s) {
+        faults |= kFaultSensorOutOfRange;
+      }
+    }
+  }
   return faults;
 }
 

@@ -198,8 +198,10 @@ class SitToStandController {
   typename ModelH::Data dH_;
   CoupledDynamics<ModelH, ModelR> coupled_;
   typename CoupledDynamics<ModelH, ModelR>::RowsVector wrenches_;
-  ContactSet grasps_;          // the mutual contacts made at init, rigid
-  ContactSet contacts_;        // the scene_contacts of config_.contact_model
+  ContactSet grasps_;    // the mutual contacts made at init, rigid
+  ContactSet contacts_;  // the scene_contacts of config_.contact_model
+  // Whether the robot's IMU reported at init: its gyro then gives the base's rate on the feet.
+  bool robot_gyro_ = false;
   bool reads_sensors_ = true;  // contact_model_now(config_.contact_model).from_sensors
   ContactReadings readings_;
   Eigen::Matrix<double, ModelH::kNumDofs, 1> bar_share_;  // bar_share_on_partner, this tick

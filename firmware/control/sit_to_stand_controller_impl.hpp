@@ -39,6 +39,7 @@ inline bool SitToStandController<ModelH, ModelR>::init(const Sensors& s) noexcep
   if (!estimate_ok(s, true)) return false;
   robot_estimator_ = {};
   partner_estimator_ = {};
+  robot_gyro_ = s.robot.imu.valid;
   if (!robot_estimator_.init(FR::l_upper_leg_contact, config_.robot_anchor_R,
                              config_.robot_anchor_p_m) ||
       !partner_estimator_.init(FH::l_sole, config_.partner_anchor_R, config_.partner_anchor_p_m)) {
@@ -477,6 +478,27 @@ inline bool SitToStandController<ModelH, ModelR>::estimate(const Sensors& s) noe
   if (!robot_estimator_.update(sR, dsR, dR_) || !partner_estimator_.update(sH, dsH, dH_)) {
     faults_ |= kFaultEstimator;
     return false;
+  }
+  // On the feet the robot's base angular velocity is its gyro's (BaseEstimator::use_gyro says
+  // why). Seated it stays the thigh anchor's: the thigh rolls on the seat's edge by degrees
+  // (docs/controller.md, "Base estimation"), which the kinematic pose does not see, and the
+  // gyro's rate would not be the derivative of the pose the controller uses; a sole's rocking
+  // is a few millidegrees, and there the two agree. The partner's rate stays kinematic: it
+  // enters only the model's bias terms, not a feedback, and its gyro measurably changed
+  // nothing but the lean. An IMU that reported at init and stops is a fault, as a joint's
+  // sample is.
+  if (robot_gyro_) {
+    const hal::ImuSample& imu = s.robot.imu;
+    if (!imu.valid) {
+      faults_ |= kFaultSensorInvalid;
+      return false;
+    }
+    const Eigen::Vector3d w(imu.angular_velocity_rad_s[0], imu.angular_velocity_rad_s[1],
+                            imu.angular_velocity_rad_s[2]);
+    if (robot_contacts_ == RobotContacts::kFeet && !robot_estimator_.use_gyro(w, dR_)) {
+      faults_ |= kFaultEstimator;
+      return false;
+    }
   }
   // The estimators leave forward kinematics and frame Jacobians at the estimate in the Data;
   // the rest is what this tick uses of each agent (the partner needs no centroidal terms).

@@ -13,6 +13,8 @@
 //   angular: w_B + J_ang,s ds = 0                 =>  w_B = -J_ang,s ds
 //   linear:  v_B - skew(r) w_B + J_lin,s ds = 0   =>  v_B = r x w_B - J_lin,s ds
 // where J_*,s are the joint columns of the anchor Jacobian at the estimated pose (world axes).
+// use_gyro replaces w_B by the IMU's measured rate less its joints' share, for an anchor that
+// turns on a compliant contact; v_B then follows from the same linear row.
 #pragma once
 
 #include <Eigen/Core>
@@ -180,6 +182,34 @@ class BaseEstimator {
       return false;
     }
     world_R_anchor_ = world_R_anchor;
+    return true;
+  }
+
+  // The base's angular velocity from the gyro of the model frame `imu_frame` (rad/s, IMU axes,
+  // as the IMU reports it) instead of from the anchor held still; the linear velocity then
+  // keeps the anchor point still: v_B = r x w_B - J_lin,s ds. Call after update, in the same
+  // tick, with `d` as update left it (frame Jacobians at the estimate); d's velocities are not
+  // touched (forward_velocities comes after). Why: an anchor held by a compliant contact turns
+  // on it (a sole rocks on its contact at about 190 Hz, 4 k r^2 = 3e3 N m/rad against the
+  // foot's 2e-3 kg m^2), and held still the anchor makes the whole body above it turn by the
+  // ankle's angle: the CoM's velocity estimate gets the ankle's rate times the CoM's height,
+  // 0.5 m, where the gyro leaves only the sole origin's offset from the ankle axis, 4.5 cm.
+  // Returns false, changing nothing, without a current estimate or on a non-finite reading.
+  bool use_gyro(const Eigen::Vector3d& imu_omega_rad_s, const Data& d) noexcept {
+    constexpr int n = Model::kNumJoints;
+    if (!has_estimate_ || !imu_omega_rad_s.allFinite()) return false;
+    const JointVector ds_rad_s = velocity_.template tail<n>();
+    const Eigen::Matrix3d world_R_imu = configuration_.base_rotation * base_R_imu_;
+    const Eigen::Vector3d w_rad_s =
+        world_R_imu * imu_omega_rad_s -
+        d.frame_jacobian[kImuSlot].template block<3, n>(3, 6) * ds_rad_s;
+    const auto& jacobian = d.frame_jacobian[slot(anchor_)];
+    const Eigen::Vector3d r_m = d.frame_position_m[slot(anchor_)] - configuration_.base_position_m;
+    const Eigen::Vector3d v_m_s =
+        r_m.cross(w_rad_s) - jacobian.template block<3, n>(0, 6) * ds_rad_s;
+    if (!w_rad_s.allFinite() || !v_m_s.allFinite()) return false;
+    velocity_.template segment<3>(3) = w_rad_s;
+    velocity_.template head<3>() = v_m_s;
     return true;
   }
 

@@ -1,6 +1,7 @@
 // Tests of pact::firmware::BaseEstimator on the generated pact_icub model: the estimate against
 // a base pose found by an independent route (iterated forward kinematics) and against finite
-// differences, the contact switch, the zero anchor twist, bad input, and the IMU tilt fusion.
+// differences, the contact switch, the zero anchor twist, bad input, the base rate from the gyro
+// and the IMU tilt fusion.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -313,6 +314,57 @@ TEST(BaseEstimator, AnchorTwistIsZeroForRandomJointStates) {
   EXPECT_LT(worst_twist, 1e-12);
   EXPECT_LT(worst_workspace_twist, 1e-12);
   EXPECT_LT(worst_pose, 1e-12);
+}
+
+// With the gyro the base's velocity is the one that gives the IMU frame the measured angular
+// velocity and keeps the anchor's origin still, the anchor turning as the two make it (a sole
+// rocking on its contact): checked through the full frame Jacobians at a fresh workspace, for
+// random joint states, anchors and base rates.
+TEST(BaseEstimator, TheGyroGivesTheBaseRateAndTheAnchorOriginStaysStill) {
+  std::mt19937 rng(20261222);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  model::Data d, check;
+  double worst_gyro = 0.0, worst_anchor = 0.0, worst_joints = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    const FrameId anchor = static_cast<FrameId>(n % model::kNumFrames);
+    JointVector s, ds;
+    for (int j = 0; j < kNumJoints; ++j) {
+      const model::JointLimits& limits = model::kJointLimits[static_cast<std::size_t>(j)];
+      s(j) = limits.lower_rad + (limits.upper_rad - limits.lower_rad) * unit(rng);
+      ds(j) = 4.0 * (unit(rng) - 0.5);
+    }
+    Estimator estimator;
+    ASSERT_TRUE(estimator.init(anchor, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.1)));
+    ASSERT_TRUE(estimator.update(s, ds, d));
+    const Eigen::Vector3d gyro(4.0 * (unit(rng) - 0.5), 4.0 * (unit(rng) - 0.5),
+                               4.0 * (unit(rng) - 0.5));
+    ASSERT_TRUE(estimator.use_gyro(gyro, d));
+    Model::forward_kinematics(estimator.configuration(), check);
+    Model::frame_jacobians(check);
+    const DofVector& nu = estimator.velocity();
+    const Eigen::Vector3d imu_omega = (check.frame_jacobian[kImu] * nu).tail<3>();
+    worst_gyro = std::max(worst_gyro, (imu_omega - check.frame_rotation[kImu] * gyro).norm());
+    worst_anchor =
+        std::max(worst_anchor, (check.frame_jacobian[slot(anchor)] * nu).head<3>().norm());
+    worst_joints = std::max(worst_joints, (nu.tail<kNumJoints>() - ds).norm());
+  }
+  EXPECT_LT(worst_gyro, 1e-12);
+  EXPECT_LT(worst_anchor, 1e-12);
+  EXPECT_EQ(worst_joints, 0.0);
+}
+
+TEST(BaseEstimator, ANonFiniteGyroChangesNothing) {
+  const Trajectory trajectory;
+  model::Data d;
+  Estimator estimator;
+  EXPECT_FALSE(estimator.use_gyro(Eigen::Vector3d::Zero(), d)) << "no estimate yet";
+  ASSERT_TRUE(
+      estimator.init(FrameId::l_sole, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()));
+  ASSERT_TRUE(estimator.update(trajectory.s(0.3), trajectory.ds(0.3), d));
+  const DofVector before = estimator.velocity();
+  EXPECT_FALSE(
+      estimator.use_gyro(Eigen::Vector3d(0.0, std::numeric_limits<double>::quiet_NaN(), 0.0), d));
+  EXPECT_EQ(estimator.velocity(), before);
 }
 
 TEST(BaseEstimator, RejectsNonFiniteInputAndKeepsThePreviousEstimate) {

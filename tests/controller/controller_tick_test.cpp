@@ -158,6 +158,44 @@ TEST_F(ControllerTick, ImpossibleOrInvalidSamplesFault) {
   expect_safe(cmd_);
 }
 
+// The robot's IMU that reported at init gives the base's rate on the feet: its NaN, its fault
+// word or its sample going missing latch the safe state, seated too, as a joint's would; so
+// does either agent's gyro past its range. A robot whose IMU did not report at init runs on
+// kinematics alone.
+TEST_F(ControllerTick, ABadOrMissingGyroFaultsOnceTheImuHasReported) {
+  using pact::firmware::kFaultDevice;
+  using pact::firmware::kFaultSensorInvalid;
+  using pact::firmware::kFaultSensorNonFinite;
+  using pact::firmware::kFaultSensorOutOfRange;
+  const struct {
+    const char* what;
+    void (*spoil)(Sensors&);
+    std::uint32_t fault;
+  } cases[] = {
+      {"NaN", [](Sensors& s) { s.robot.imu.angular_velocity_rad_s[1] = std::nan(""); },
+       kFaultSensorNonFinite},
+      {"out of range", [](Sensors& s) { s.partner.imu.angular_velocity_rad_s[2] = 40.0; },
+       kFaultSensorOutOfRange},
+      {"fault word", [](Sensors& s) { s.robot.imu.fault_word = 1u; }, kFaultDevice},
+      {"missing", [](Sensors& s) { s.robot.imu.valid = false; }, kFaultSensorInvalid},
+  };
+  for (const auto& c : cases) {
+    ASSERT_TRUE(controller_->reset(seated_frame(0.0)));
+    Sensors s = seated_frame(0.001);
+    c.spoil(s);
+    controller_->tick(s, cmd_, status_);
+    EXPECT_NE(status_.faults & c.fault, 0u) << c.what;
+    expect_safe(cmd_);
+  }
+  // Without an IMU from the start: no fault.
+  Sensors none = seated_frame(0.0);
+  none.robot.imu.valid = none.partner.imu.valid = false;
+  ASSERT_TRUE(controller_->reset(none));
+  none.time_s = 0.001;
+  controller_->tick(none, cmd_, status_);
+  EXPECT_EQ(status_.faults, 0u);
+}
+
 TEST_F(ControllerTick, AHandPullStartsTheCoMMove) {
   Sensors s = seated_frame(0.0);
   for (int k = 1; k <= 4500; ++k) {

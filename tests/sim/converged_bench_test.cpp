@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pact_icub_model.hpp"
 #include "sit_to_stand_run.hpp"
 
 namespace {
@@ -94,6 +95,56 @@ TEST(ConvergedBench, WithFivePercentMassErrorSeedFiveItStands) {
   o.experiment.robot_mass_error = 0.05;
   o.experiment.robot_mass_error_seed = 5;
   expect_standing(pact::demo::run_sit_to_stand(o), "mass error seed 5");
+}
+
+TEST(ConvergedBench, WithFivePercentMassErrorSeedOneItStands) {
+  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.robot_mass_error_seed = 1;
+  expect_standing(pact::demo::run_sit_to_stand(o), "mass error seed 1");
+}
+
+TEST(ConvergedBench, WithFivePercentMassErrorSeedSixItStands) {
+  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.robot_mass_error_seed = 6;
+  expect_standing(pact::demo::run_sit_to_stand(o), "mass error seed 6");
+}
+
+// The case: 5 % error on every link mass and the sensors' noise on, together.
+TEST(ConvergedBench, WithMassErrorAndSensorNoiseItStands) {
+  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.plant.noise.enabled = true;
+  expect_standing(pact::demo::run_sit_to_stand(o), "mass error seed 7 and noise");
+}
+
+// Standing, the ankles' torques do not ring on the soles' contact. Each sole rocks on its
+// contact at about 190 Hz; with the base's rate from the anchored sole held still, the
+// controller read that rocking as the whole body turning about the ankle, and with 5 % mass
+// error seed 9 the ankle pitch torques rang by 2.9 N m from tick to tick from 10 s on, growing
+// until a sensor limit tripped at 19.4 s. With the gyro's rate they change by 0.4 N m at most.
+TEST(ConvergedBench, StandingTheAnklesDoNotRingOnTheSolesContact) {
+  using J = pact::model::pact_icub::Joint;
+  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.robot_mass_error_seed = 9;
+  const RunSummary r = pact::demo::run_sit_to_stand(o);
+  expect_standing(r, "mass error seed 9");
+  ASSERT_GT(r.records.size(), 2000u);
+  const double end_s = r.records.back().time_s;
+  for (J j : {J::l_ankle_pitch, J::r_ankle_pitch}) {
+    const int k = static_cast<int>(j);
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 1; i < r.records.size(); ++i) {
+      if (r.records[i].time_s <= end_s - pact::demo::kStandingWindow_s) continue;
+      sum += std::abs(r.records[i].robot_torque_Nm[k] - r.records[i - 1].robot_torque_Nm[k]);
+      ++n;
+    }
+    ASSERT_GT(n, 1900);
+    EXPECT_LT(sum / n, 1.0) << "mean tick-to-tick change of joint " << k << ", N m";
+  }
 }
 
 // A partner that holds the bar still, or pushes, never starts the move, and the robot stays

@@ -85,12 +85,12 @@ void adapt_to_scene(SimExperiment& e, const ExperimentOptions& o) {
   st.feet_loaded_threshold_N = 80.0;
   st.states[3].com_delta_m.z() = 0.16;
   if (o.force_filter_s >= 0.0) st.force_filter_time_constant_s = o.force_filter_s;
-  // The QP's friction pyramid at half the plant's 1/3, a value found on the earlier bench. On the
-  // converged bench it is still needed, though not for friction: at 0.3 the nominal run's
-  // torques start ringing at 170 Hz as the pelvis-tilt feedback ramps in (7.7 s) and a sensor
-  // limit trips at 7.9 s; with the feedback off nothing rings at 0.3, and at 0.15 the same
-  // ringing starts and dies out. The tighter pyramid bounds the soles' planned shear and with
-  // it how hard the unplanned tilt torque is answered (docs/simulation.md).
+  // The QP's friction pyramid at half the plant's 1/3, a value found on the earlier bench and not
+  // derived. With the base's rate from the anchored sole, at 0.3 the nominal run's torques rang
+  // at 170 Hz as the pelvis-tilt feedback ramped in and a sensor limit tripped at 7.9 s. With the
+  // gyro's rate 0.3 stands in every robustness case at 40 s, but the CoM settles more slowly:
+  // at 14 s the nominal run's is 13.6 mm from its reference, at 0.15 within 1 cm, and heels
+  // touch the chair's face with 1-4 N in 9 of the 26 standing runs (docs/simulation.md).
   e.controller.qp.friction_coefficient = 0.15;
 }
 

@@ -7,7 +7,7 @@
 // reaching state 4 and, without the standing tasks, raising its CoM to the lift's height and
 // holding it. The stand-up itself is judged on the converged bench (converged_bench_test.cpp):
 // with the base's rate from the gyro on the feet this bench's nominal run rises and trips a
-// sensor limit at 9.4 s, and a bench whose contact solver has not converged is no measurement
+// sensor limit at 8.8 s, and a bench whose contact solver has not converged is no measurement
 // of why.
 #include <gtest/gtest.h>
 

@@ -456,17 +456,23 @@ TEST(BaseEstimator, ImuFusionIsOffByDefaultAndChangesNothingAtGainZero) {
   EXPECT_EQ(fused.imu_fusion_gain(), 0.0);
   ASSERT_TRUE(fused.init(FrameId::l_upper_leg_contact, kWorldRThigh, kWorldPThigh));
   ASSERT_TRUE(plain.init(FrameId::l_upper_leg_contact, kWorldRThigh, kWorldPThigh));
-  model::Data d, e;
+  // Bit for bit, each tick against the same estimator just before the call: two estimators
+  // fed alike need not agree to the last bit where the compiler fuses multiply-adds
+  // differently at their call sites (aarch64). The anchor, never computed, is compared with a
+  // plain estimator's.
+  model::Data d;
   for (int k = 0; k < 50; ++k) {
     const double t = k * kTick_s;
     ASSERT_TRUE(fused.update(scene.trajectory.s(t), scene.trajectory.ds(t), d));
-    ASSERT_TRUE(plain.update(scene.trajectory.s(t), scene.trajectory.ds(t), e));
     const Eigen::Vector3d imu_before = d.frame_position_m[kImu];
+    const model::Configuration configuration_before = fused.configuration();
+    const DofVector velocity_before = fused.velocity();
     ASSERT_TRUE(fused.fuse_imu(scene.imu(t, 0.4), d));
     EXPECT_EQ(d.frame_position_m[kImu], imu_before);
-    EXPECT_EQ(fused.configuration().base_position_m, plain.configuration().base_position_m);
-    EXPECT_EQ(fused.configuration().base_rotation, plain.configuration().base_rotation);
-    EXPECT_EQ(fused.velocity(), plain.velocity());
+    EXPECT_EQ(fused.configuration().base_position_m, configuration_before.base_position_m);
+    EXPECT_EQ(fused.configuration().base_rotation, configuration_before.base_rotation);
+    EXPECT_EQ(fused.configuration().joint_positions_rad, configuration_before.joint_positions_rad);
+    EXPECT_EQ(fused.velocity(), velocity_before);
     EXPECT_EQ(fused.world_R_anchor(), plain.world_R_anchor());
   }
   // Bad gains switch it off rather than misbehave; large ones are clamped.

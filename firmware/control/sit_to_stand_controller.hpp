@@ -102,14 +102,20 @@ class SitToStandController {
   void solve_on_feet(const Sensors& s, const JointsR& posture, const JointsR& tau_0,
                      const JointsR& weight_inv, JointsR& tau) noexcept;
 
-  // The pelvis's roll and pitch accelerations (rows of the base's acceleration map, world
-  // axes) toward -k (angle - ref) - d (rate - ref rate), ref = pelvis_reference_ at t_s, as a
-  // least-squares term |h^T tau + a0 - target|^2 w.
-  void add_base_orientation_task(double t_s, Eigen::Matrix<double, kNR, kNR>& P,
-                                 JointsR& q) const noexcept;
-
   // The pelvis's roll and pitch (rad): its z axis turned about world x and y.
   Eigen::Vector2d base_tilt_rad() const noexcept;
+
+  // The pelvis's roll and pitch against pelvis_reference_ at t_s, and their rates against the
+  // reference's: what the base-orientation task and the tilt feedback both act on.
+  struct PelvisError {
+    Eigen::Vector2d angle_rad, rate_rad_s;
+  };
+  PelvisError pelvis_error(double t_s) const noexcept;
+
+  // The pelvis's roll and pitch accelerations (rows of the base's acceleration map, world
+  // axes) toward -k e.angle - d e.rate, as a least-squares term |h^T tau + a0 - target|^2 w.
+  void add_base_orientation_task(const PelvisError& e, Eigen::Matrix<double, kNR, kNR>& P,
+                                 JointsR& q) const noexcept;
 
   // The torso's and legs' accelerations (rows of the joints' acceleration map) toward the
   // posture's PD, each as |M_jj (h_j^T tau + a0_j - target_j)|^2 w: see StandingPostureTask.
@@ -118,7 +124,7 @@ class SitToStandController {
 
   // The torques of PelvisTiltFeedback, added to offset (the hips' pitch and roll joints and the
   // torso's three).
-  void pelvis_tilt_torque(const Sensors& s, JointsR& offset) const noexcept;
+  void pelvis_tilt_torque(const Sensors& s, const PelvisError& e, JointsR& offset) const noexcept;
 
   // Standing: the final state, once its CoM move has ended.
   double standing_start_s() const noexcept;

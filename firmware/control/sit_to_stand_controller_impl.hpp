@@ -239,12 +239,13 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
   q -= w_posture.cwiseProduct(tau_0);
 
   coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_, qp_base_H_, qp_base_a0_);
-  if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(s.time_s, P, q);
+  const PelvisError pelvis = standing_ ? pelvis_error(s.time_s) : PelvisError{};
+  if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(pelvis, P, q);
   if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, posture, P, q);
   // The QP plans tau without the offset (its costs are as they were) and its limits bind the
   // sum tau + offset: the wrenches' and joint accelerations' free terms take the offset's.
   JointsR offset = JointsR::Zero();
-  if (standing_ && config_.pelvis_tilt_feedback.enabled) pelvis_tilt_torque(s, offset);
+  if (standing_ && config_.pelvis_tilt_feedback.enabled) pelvis_tilt_torque(s, pelvis, offset);
   qp_f_free_.noalias() += qp_G2_ * offset;
   qp_a0_.noalias() += qp_H_ * offset;
   qp_.clear();
@@ -276,16 +277,20 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
 }
 
 template <typename ModelH, typename ModelR>
-inline void SitToStandController<ModelH, ModelR>::add_base_orientation_task(
-    double t_s, Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept {
-  const BaseOrientationTask& g = config_.base_orientation;
-  const Eigen::Vector3d omega = robot_estimator_.velocity().template segment<3>(3);
-  const Eigen::Vector2d angle_rad = base_tilt_rad();
+inline auto SitToStandController<ModelH, ModelR>::pelvis_error(double t_s) const noexcept
+    -> PelvisError {
   const auto ref = pelvis_reference_.sample(t_s);
+  const Eigen::Vector3d omega = robot_estimator_.velocity().template segment<3>(3);
+  return {base_tilt_rad() - ref.position, omega.template head<2>() - ref.velocity};
+}
+
+template <typename ModelH, typename ModelR>
+inline void SitToStandController<ModelH, ModelR>::add_base_orientation_task(
+    const PelvisError& e, Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept {
+  const BaseOrientationTask& g = config_.base_orientation;
   for (int k = g.roll ? 0 : 1; k < 2; ++k) {
     const JointsR h = qp_base_H_.row(3 + k).transpose();
-    const double target = -g.stiffness_1_s2 * (angle_rad(k) - ref.position(k)) -
-                          g.damping_1_s * (omega(k) - ref.velocity(k));
+    const double target = -g.stiffness_1_s2 * e.angle_rad(k) - g.damping_1_s * e.rate_rad_s(k);
     const double w = standing_ramp_ * g.weight;
     P.noalias() += w * h * h.transpose();
     q.noalias() += w * (qp_base_a0_(3 + k) - target) * h;
@@ -294,22 +299,17 @@ inline void SitToStandController<ModelH, ModelR>::add_base_orientation_task(
 
 template <typename ModelH, typename ModelR>
 inline void SitToStandController<ModelH, ModelR>::pelvis_tilt_torque(
-    const Sensors& s, JointsR& offset) const noexcept {
+    const Sensors& s, const PelvisError& e, JointsR& offset) const noexcept {
   using J = typename ModelR::Joint;
   const PelvisTiltFeedback& g = config_.pelvis_tilt_feedback;
-  const Eigen::Vector3d omega = robot_estimator_.velocity().template segment<3>(3);
-  // The angles and the reference of add_base_orientation_task.
-  const auto ref = pelvis_reference_.sample(s.time_s);
-  const Eigen::Vector2d e_rad = base_tilt_rad() - ref.position;
-  const Eigen::Vector2d de_rad_s = omega.template head<2>() - ref.velocity;
   const double k = standing_ramp_ * g.stiffness_Nm_rad;
-  const double u_pitch = k * (-e_rad(1) - g.damping_s * de_rad_s(1));
+  const double u_pitch = k * (-e.angle_rad(1) - g.damping_s * e.rate_rad_s(1));
   offset(static_cast<int>(J::l_hip_pitch)) += u_pitch;
   offset(static_cast<int>(J::r_hip_pitch)) += u_pitch;
   offset(static_cast<int>(J::torso_pitch)) -= u_pitch;
   if (g.roll) {
     // The signs that held in the plant; with each of the three other sets tried it fell.
-    const double u_roll = k * (-e_rad(0) - g.damping_s * de_rad_s(0));
+    const double u_roll = k * (-e.angle_rad(0) - g.damping_s * e.rate_rad_s(0));
     offset(static_cast<int>(J::l_hip_roll)) -= u_roll;
     offset(static_cast<int>(J::r_hip_roll)) -= u_roll;
     offset(static_cast<int>(J::torso_roll)) += u_roll;

@@ -198,7 +198,7 @@ class BaseEstimator {
   bool use_gyro(const Eigen::Vector3d& imu_omega_rad_s, const Data& d) noexcept {
     constexpr int n = Model::kNumJoints;
     if (!has_estimate_ || !imu_omega_rad_s.allFinite()) return false;
-    const JointVector ds_rad_s = velocity_.template tail<n>();
+    const auto ds_rad_s = velocity_.template tail<n>();  // only the base rows are written
     const Eigen::Matrix3d world_R_imu = configuration_.base_rotation * base_R_imu_;
     const Eigen::Vector3d w_rad_s =
         world_R_imu * imu_omega_rad_s -

@@ -276,6 +276,16 @@ TEST(BaseEstimator, ALevelReanchorTakesTheSoleFlatWithTheEstimatesHeadingAndPosi
             0.5 * tilt_before);
 }
 
+// Joints anywhere within their limits, each moving at up to 2 rad/s either way.
+void random_joint_state(std::mt19937& rng, JointVector& s, JointVector& ds) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const model::JointLimits& limits = model::kJointLimits[static_cast<std::size_t>(j)];
+    s(j) = limits.lower_rad + (limits.upper_rad - limits.lower_rad) * unit(rng);
+    ds(j) = 4.0 * (unit(rng) - 0.5);
+  }
+}
+
 TEST(BaseEstimator, AnchorTwistIsZeroForRandomJointStates) {
   std::mt19937 rng(20240611);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -289,11 +299,7 @@ TEST(BaseEstimator, AnchorTwistIsZeroForRandomJointStates) {
             .toRotationMatrix();
     const Eigen::Vector3d world_p_anchor(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng));
     JointVector s, ds;
-    for (int j = 0; j < kNumJoints; ++j) {
-      const model::JointLimits& limits = model::kJointLimits[static_cast<std::size_t>(j)];
-      s(j) = limits.lower_rad + (limits.upper_rad - limits.lower_rad) * unit(rng);
-      ds(j) = 4.0 * (unit(rng) - 0.5);
-    }
+    random_joint_state(rng, s, ds);
     Estimator estimator;
     ASSERT_TRUE(estimator.init(anchor, world_R_anchor, world_p_anchor));
     ASSERT_TRUE(estimator.update(s, ds, d));
@@ -328,11 +334,7 @@ TEST(BaseEstimator, TheGyroGivesTheBaseRateAndTheAnchorOriginStaysStill) {
   for (int n = 0; n < 200; ++n) {
     const FrameId anchor = static_cast<FrameId>(n % model::kNumFrames);
     JointVector s, ds;
-    for (int j = 0; j < kNumJoints; ++j) {
-      const model::JointLimits& limits = model::kJointLimits[static_cast<std::size_t>(j)];
-      s(j) = limits.lower_rad + (limits.upper_rad - limits.lower_rad) * unit(rng);
-      ds(j) = 4.0 * (unit(rng) - 0.5);
-    }
+    random_joint_state(rng, s, ds);
     Estimator estimator;
     ASSERT_TRUE(estimator.init(anchor, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 0.1)));
     ASSERT_TRUE(estimator.update(s, ds, d));

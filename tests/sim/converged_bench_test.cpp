@@ -23,6 +23,14 @@ RunOptions converged_run(PartnerMode partner, double duration_s) {
   return o;
 }
 
+// The helping run of 14 s with 5 % mass error, `seed` choosing which links are heavier.
+RunOptions with_mass_error(unsigned seed) {
+  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
+  o.experiment.robot_mass_error = 0.05;
+  o.experiment.robot_mass_error_seed = seed;
+  return o;
+}
+
 // State 1 ends on the partner's pull, the state machine reading its 50 ms force average: before
 // state 2 the hands' mean pull is over the threshold, not a noisy sample of a weak one.
 TEST(ConvergedBench, StateOneEndsOnThePartnersPullNotOnSensorNoise) {
@@ -91,30 +99,20 @@ TEST(ConvergedBench, WithSensorNoiseItStandsToo) {
 // pelvis's reference a step to upright the standing tasks righted it faster than the CoM could
 // follow and the robot fell back at 9.5 s (the reference's minimum-jerk path).
 TEST(ConvergedBench, WithFivePercentMassErrorSeedFiveItStands) {
-  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
-  o.experiment.robot_mass_error = 0.05;
-  o.experiment.robot_mass_error_seed = 5;
-  expect_standing(pact::demo::run_sit_to_stand(o), "mass error seed 5");
+  expect_standing(pact::demo::run_sit_to_stand(with_mass_error(5)), "mass error seed 5");
 }
 
 TEST(ConvergedBench, WithFivePercentMassErrorSeedOneItStands) {
-  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
-  o.experiment.robot_mass_error = 0.05;
-  o.experiment.robot_mass_error_seed = 1;
-  expect_standing(pact::demo::run_sit_to_stand(o), "mass error seed 1");
+  expect_standing(pact::demo::run_sit_to_stand(with_mass_error(1)), "mass error seed 1");
 }
 
 TEST(ConvergedBench, WithFivePercentMassErrorSeedSixItStands) {
-  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
-  o.experiment.robot_mass_error = 0.05;
-  o.experiment.robot_mass_error_seed = 6;
-  expect_standing(pact::demo::run_sit_to_stand(o), "mass error seed 6");
+  expect_standing(pact::demo::run_sit_to_stand(with_mass_error(6)), "mass error seed 6");
 }
 
 // The case: 5 % error on every link mass and the sensors' noise on, together.
 TEST(ConvergedBench, WithMassErrorAndSensorNoiseItStands) {
-  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
-  o.experiment.robot_mass_error = 0.05;
+  RunOptions o = with_mass_error(7);
   o.experiment.plant.noise.enabled = true;
   expect_standing(pact::demo::run_sit_to_stand(o), "mass error seed 7 and noise");
 }
@@ -126,10 +124,7 @@ TEST(ConvergedBench, WithMassErrorAndSensorNoiseItStands) {
 // until a sensor limit tripped at 19.4 s. With the gyro's rate they change by 0.4 N m at most.
 TEST(ConvergedBench, StandingTheAnklesDoNotRingOnTheSolesContact) {
   using J = pact::model::pact_icub::Joint;
-  RunOptions o = converged_run(PartnerMode::kHelping, 14.0);
-  o.experiment.robot_mass_error = 0.05;
-  o.experiment.robot_mass_error_seed = 9;
-  const RunSummary r = pact::demo::run_sit_to_stand(o);
+  const RunSummary r = pact::demo::run_sit_to_stand(with_mass_error(9));
   expect_standing(r, "mass error seed 9");
   ASSERT_GT(r.records.size(), 2000u);
   const double end_s = r.records.back().time_s;

@@ -12,6 +12,7 @@ enum class ContactKind : std::uint8_t {
   kPartnerEnvironment = 0,  // a frame of the partner H fixed in the world
   kRobotEnvironment = 1,    // a frame of the robot R fixed in the world
   kMutual = 2,              // a frame of H held rigidly to a frame of R (the bar)
+  kRobotLoop = 3,           // two frames of R held rigidly to each other (the bar's loop)
 };
 
 // How a contact gives over one tick, on the six axes of its wrench in the robot's contact frame
@@ -85,10 +86,45 @@ struct Contact {
   // The robot's wrench sensor at this contact (a hal::WrenchSite), -1: none. A compliant
   // contact's force over the tick starts from what it measures; without one it is rigid.
   int robot_wrench_site = -1;
+  // Loop contacts: R's second frame, and its point that coincides with robot_frame's origin,
+  // in that frame's coordinates (fixed when the grasp is made, as partner_offset_m). The
+  // contact's wrench f acts on robot_frame and -f on loop_frame, both at the shared point.
+  int loop_frame = -1;
+  Eigen::Vector3d loop_offset_m = Eigen::Vector3d::Zero();
 
-  bool involves_partner() const noexcept { return kind != ContactKind::kRobotEnvironment; }
+  bool involves_partner() const noexcept {
+    return kind == ContactKind::kPartnerEnvironment || kind == ContactKind::kMutual;
+  }
   bool involves_robot() const noexcept { return kind != ContactKind::kPartnerEnvironment; }
 };
+
+// A robot frame a contact's wrench f acts on, and the sign it acts with there.
+struct RobotSide {
+  int frame = -1;
+  double sign = 0.0;
+};
+
+// The robot frames of contact c, at most two (count returned): +f on an environment contact's
+// frame and on a loop's robot_frame, -f on a loop's loop_frame and on a mutual contact's robot
+// frame (a mutual wrench is the one R applies on H). What a hand's sensor reads in the model is
+// the sum over the contacts at its frame.
+inline int robot_sides(const Contact& c, std::array<RobotSide, 2>& out) noexcept {
+  switch (c.kind) {
+    case ContactKind::kPartnerEnvironment:
+      return 0;
+    case ContactKind::kRobotEnvironment:
+      out[0] = {c.robot_frame, 1.0};
+      return 1;
+    case ContactKind::kMutual:
+      out[0] = {c.robot_frame, -1.0};
+      return 1;
+    case ContactKind::kRobotLoop:
+      out[0] = {c.robot_frame, 1.0};
+      out[1] = {c.loop_frame, -1.0};
+      return 2;
+  }
+  return 0;
+}
 
 inline constexpr int kMaxContacts = 8;
 inline constexpr int kMaxConstraintRows = 6 * kMaxContacts;
@@ -127,6 +163,18 @@ class ContactSet {
     c.partner_offset_m = world_R_partner.transpose() * (world_p_robot - world_p_partner);
     c.compliance = compliance;
     c.robot_wrench_site = wrench_site;
+    return add(c);
+  }
+  // Two of R's frames held to each other from now on (world rotation of the second, world
+  // positions of both frames' origins): the second's point at the first's origin is fixed in it.
+  bool add_robot_loop(int robot_frame, int loop_frame, const Eigen::Matrix3d& world_R_loop,
+                      const Eigen::Vector3d& world_p_loop,
+                      const Eigen::Vector3d& world_p_robot) noexcept {
+    Contact c;
+    c.kind = ContactKind::kRobotLoop;
+    c.robot_frame = robot_frame;
+    c.loop_frame = loop_frame;
+    c.loop_offset_m = world_R_loop.transpose() * (world_p_robot - world_p_loop);
     return add(c);
   }
   void clear() noexcept { count_ = 0; }

@@ -153,6 +153,21 @@ struct ContactModel {
   // The contacts start from their sensors' readings (CoupledDynamics::update). Off: the design
   // note's rigid model, for a bench whose wrench readings are mostly solver error.
   bool from_sensors = true;
+  // With rigid grips, also hold the robot's two hands to each other (ContactKind::kRobotLoop),
+  // as one rigid bar holds all four hands; off, the two hand-to-hand pairs link the robot's
+  // hands only through the partner's arms. Off in the controller, a model the model check
+  // (`tools/pact validate`) reports beside it: on the feet the loop takes the hands' squeeze
+  // bias out (-2.9 to 0.0 N on the left hand's y in the lift) and predicts the momentum rate
+  // and the accelerations better, but it makes the squeeze an instantaneous function of the
+  // torques where the plant's grips give (30 N m/rad about each axis), and closed loop the QP
+  // used that free squeeze until the hands turned against each other at 12 rad/s and it went
+  // infeasible 6 ms into state 3 (docs/controller.md, "The bar's loop").
+  bool rigid_bar_loop = false;
+
+  bool rigid_grips() const noexcept {
+    return !(grip_stiffness_N_m > 0.0 || grip_damping_N_s_m > 0.0 || grip_stiffness_Nm_rad > 0.0 ||
+             grip_damping_Nm_s_rad > 0.0);
+  }
 
   // This model with the grips rigid.
   ContactModel with_rigid_grips() const noexcept {

@@ -442,7 +442,8 @@ class CoupledDynamics {
     return x;
   }
 
-  // Rows of one contact: environment [J_c], mutual [J_H,point, -J_R,c]; and dQ V likewise.
+  // Rows of one contact: environment [J_c], mutual [J_H,point, -J_R,c], loop [J_R,a - J_R,b,point];
+  // and dQ V likewise.
   void fill_rows(const Contact& c, int row, const typename ModelH::Data& dH,
                  const typename ModelR::Data& dR) noexcept {
     switch (c.kind) {
@@ -454,25 +455,39 @@ class CoupledDynamics {
         QR_.template middleRows<6>(row) = dR.frame_jacobian[c.robot_frame];
         dQV_.template segment<6>(row) = dR.frame_bias[c.robot_frame];
         break;
-      case ContactKind::kMutual: {
-        // H's point at R's frame origin: v_p = v_f + w x r, a_p = a_f + dw x r + w x (w x r).
-        const auto& J = dH.frame_jacobian[c.partner_frame];
-        const Eigen::Vector3d r = dH.frame_rotation[c.partner_frame] * c.partner_offset_m;
-        Eigen::Matrix3d r_hat;
-        r_hat << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
-        QH_.template middleRows<3>(row) = J.template topRows<3>();
-        QH_.template middleRows<3>(row).noalias() -= r_hat * J.template bottomRows<3>();
-        QH_.template middleRows<3>(row + 3) = J.template bottomRows<3>();
-        const Eigen::Vector3d w = J.template bottomRows<3>() * dH.nu;
-        const auto& bias = dH.frame_bias[c.partner_frame];
-        dQV_.template segment<3>(row) =
-            bias.template head<3>() + bias.template tail<3>().cross(r) + w.cross(w.cross(r));
-        dQV_.template segment<3>(row + 3) = bias.template tail<3>();
+      case ContactKind::kMutual:
+        point_rows<ModelH>(dH, c.partner_frame, c.partner_offset_m, row, QH_);
         QR_.template middleRows<6>(row) = -dR.frame_jacobian[c.robot_frame];
         dQV_.template segment<6>(row) -= dR.frame_bias[c.robot_frame];
         break;
-      }
+      case ContactKind::kRobotLoop:
+        // [J_a - J_b,point]: f acts on frame a, -f on b's point at a's origin.
+        point_rows<ModelR>(dR, c.loop_frame, c.loop_offset_m, row, QR_);
+        QR_.template middleRows<6>(row) *= -1.0;
+        dQV_.template segment<6>(row) *= -1.0;
+        QR_.template middleRows<6>(row) += dR.frame_jacobian[c.robot_frame];
+        dQV_.template segment<6>(row) += dR.frame_bias[c.robot_frame];
+        break;
     }
+  }
+
+  // The rows of a point fixed in `frame` at `offset` (frame coordinates) into Qa's six rows from
+  // `row`, and its bias into dQV_'s: v_p = v_f + w x r, a_p = a_f + dw x r + w x (w x r).
+  template <typename Model, typename Q>
+  void point_rows(const typename Model::Data& d, int frame, const Eigen::Vector3d& offset, int row,
+                  Q& Qa) noexcept {
+    const auto& J = d.frame_jacobian[frame];
+    const Eigen::Vector3d r = d.frame_rotation[frame] * offset;
+    Eigen::Matrix3d r_hat;
+    r_hat << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
+    Qa.template middleRows<3>(row) = J.template topRows<3>();
+    Qa.template middleRows<3>(row).noalias() -= r_hat * J.template bottomRows<3>();
+    Qa.template middleRows<3>(row + 3) = J.template bottomRows<3>();
+    const Eigen::Vector3d w = J.template bottomRows<3>() * d.nu;
+    const auto& bias = d.frame_bias[frame];
+    dQV_.template segment<3>(row) =
+        bias.template head<3>() + bias.template tail<3>().cross(r) + w.cross(w.cross(r));
+    dQV_.template segment<3>(row + 3) = bias.template tail<3>();
   }
 
   // A compliant contact over the tick h, in its frame's axes: a spring K and a damper C on the

@@ -31,12 +31,14 @@ int wrench_site_of(int robot_frame) noexcept {
 }
 
 // A robot contact with its sensor and its compliance under m: a grip for the bar, a sole or a
-// thigh for the environment. The partner's own contacts stay rigid (no sensor of the robot's
-// measures them).
+// thigh for the environment; the bar's loop stays rigid. The partner's own contacts stay rigid (no
+// sensor of the robot's measures them).
 template <typename ModelR>
 Contact with_contact_model(Contact c, const ContactModel& m) noexcept {
   using FR = typename ModelR::FrameId;
-  if (!c.involves_robot()) return c;
+  // The bar's loop between R's hands is rigid and has no sensor of its own: each hand's
+  // sensor reads the sum of the contacts at its frame.
+  if (!c.involves_robot() || c.kind == ContactKind::kRobotLoop) return c;
   c.robot_wrench_site = wrench_site_of<ModelR>(c.robot_frame);
   if (c.kind == ContactKind::kMutual) {
     c.compliance = m.grip();

@@ -204,7 +204,7 @@ class SitToStandController {
   typename ModelH::Data dH_;
   CoupledDynamics<ModelH, ModelR> coupled_;
   typename CoupledDynamics<ModelH, ModelR>::RowsVector wrenches_;
-  ContactSet grasps_;    // the mutual contacts made at init, rigid
+  ContactSet grasps_;    // the mutual contacts and the bar's loop, made at init, rigid
   ContactSet contacts_;  // the scene_contacts of config_.contact_model
   // Whether the robot's IMU reported at init: its gyro then gives the base's rate on the feet.
   bool robot_gyro_ = false;

@@ -50,9 +50,10 @@ inline bool SitToStandController<ModelH, ModelR>::init(const Sensors& s) noexcep
   grasps_.clear();
   if (config_.bar_held) {
     // Each robot hand holds the bar where a partner's hand does: one grasp per pair, the
-    // partner's point placed at the robot's hand now. The bar's own loop (both partner hands on
-    // one bar) needs no third grasp: with compliant grips each grasp's force starts from the
-    // robot's hand sensor, which measures the bar's internal squeeze as it is.
+    // partner's point placed at the robot's hand now. And the bar's loop, the robot's right
+    // hand's point at its left hand now, for a model that takes it (ContactModel's
+    // rigid_bar_loop). With compliant grips each grasp's force starts from the robot's hand
+    // sensor, which measures the bar's internal squeeze as it is.
     const FH h_hands[2] = {FH::l_hand_contact, FH::r_hand_contact};
     const FR r_hands[2] = {config_.facing ? FR::r_hand_contact : FR::l_hand_contact,
                            config_.facing ? FR::l_hand_contact : FR::r_hand_contact};
@@ -62,6 +63,10 @@ inline bool SitToStandController<ModelH, ModelR>::init(const Sensors& s) noexcep
       grasps_.add_mutual(hf, rf, dH_.frame_rotation[hf], dH_.frame_position_m[hf],
                          dR_.frame_position_m[rf]);
     }
+    const int left = static_cast<int>(FR::l_hand_contact);
+    const int right = static_cast<int>(FR::r_hand_contact);
+    grasps_.add_robot_loop(left, right, dR_.frame_rotation[right], dR_.frame_position_m[right],
+                           dR_.frame_position_m[left]);
   }
   set_robot_contacts(RobotContacts::kUpperLegs);
   machine_.reset(s.time_s);
@@ -617,7 +622,11 @@ inline ContactSet SitToStandController<ModelH, ModelR>::scene_contacts(
   set.add_partner_environment(static_cast<int>(FH::r_sole));
   const bool feet = robot_contacts_ == RobotContacts::kFeet;
   const ContactModel model = contact_model_now(m);
-  for (int i = 0; i < grasps_.count(); ++i) set.add(with_contact_model<ModelR>(grasps_[i], model));
+  const bool loop = model.rigid_bar_loop && model.rigid_grips();
+  for (int i = 0; i < grasps_.count(); ++i) {
+    if (grasps_[i].kind == ContactKind::kRobotLoop && !loop) continue;
+    set.add(with_contact_model<ModelR>(grasps_[i], model));
+  }
   auto add_robot = [&](FR f) {
     Contact c;
     c.robot_frame = static_cast<int>(f);

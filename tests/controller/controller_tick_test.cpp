@@ -330,6 +330,43 @@ TEST(ControllerTickQp, SeatedTheGripsAreCompliantAndReadOnTheFeetRigidAndUnread)
   }
 }
 
+// The bar's loop between R's hands (ContactModel::rigid_bar_loop) is a contact of the model
+// only where the grips are rigid (on the feet): with compliant grips the hands' readings carry
+// the bar's squeeze. It is rigid and reads no sensor; off (the default) it is never a contact.
+TEST(ControllerTickQp, TheBarsLoopIsAContactOnlyWithRigidGrips) {
+  using pact::firmware::ContactKind;
+  for (bool loop : {true, false}) {
+    pact::firmware::ControllerConfig config;
+    config.contact_model.rigid_bar_loop = loop;
+    const auto owned = std::make_unique<Controller>(config);
+    Controller& controller = *owned;
+    ASSERT_TRUE(controller.init(seated_frame(0.0)));
+    auto loops = [&] {
+      int n = 0;
+      for (int i = 0; i < controller.contacts().count(); ++i) {
+        const auto& c = controller.contacts()[i];
+        if (c.kind != ContactKind::kRobotLoop) continue;
+        ++n;
+        EXPECT_TRUE(c.compliance.rigid());
+        EXPECT_EQ(c.robot_wrench_site, -1);
+        EXPECT_NE(c.robot_frame, c.loop_frame);
+      }
+      return n;
+    };
+    Commands cmd;
+    TickStatus status;
+    controller.tick(seated_frame(0.001), cmd, status);
+    ASSERT_EQ(status.faults, 0u);
+    EXPECT_EQ(loops(), 0) << "seated, compliant grips";
+    int on_feet = 0;
+    run_onto_the_feet(controller, cmd, status, [&] {
+      EXPECT_EQ(loops(), loop ? 1 : 0) << "on the feet, rigid grips";
+      ++on_feet;
+    });
+    EXPECT_GT(on_feet, 100);
+  }
+}
+
 // Robot-only, the coupled model holds R's own contacts and not the bar's, so its rows are not
 // those of the controller's full contact set: the sole limits and the status must follow the
 // model's (they once read the partner's rows for the soles').

@@ -96,7 +96,8 @@ class CoupledDynamicsTest : public ::testing::Test {
     for (int j = 0; j < kN; ++j) t(j) = scale * uniform_(rng_);
     return t;
   }
-  // The experiment's three contact sets (and one without the bar).
+  // The experiment's three contact sets, one without the bar, and (4) on the feet with the
+  // bar's loop between R's hands.
   ContactSet contact_set(int which) {
     ContactSet s;
     s.add_partner_environment(id(Frame::l_sole));
@@ -107,6 +108,12 @@ class CoupledDynamicsTest : public ::testing::Test {
     } else {
       s.add_robot_environment(id(Frame::l_sole));
       s.add_robot_environment(id(Frame::r_sole));
+    }
+    if (which == 4) {  // on the feet, the bar's loop too
+      s.add_robot_loop(id(Frame::l_hand_contact), id(Frame::r_hand_contact),
+                       R_.d.frame_rotation[id(Frame::r_hand_contact)],
+                       R_.d.frame_position_m[id(Frame::r_hand_contact)],
+                       R_.d.frame_position_m[id(Frame::l_hand_contact)]);
     }
     if (which != 2) {
       for (Frame hand : {Frame::l_hand_contact, Frame::r_hand_contact}) {
@@ -179,10 +186,11 @@ TEST_F(CoupledDynamicsTest, WrenchesEqualTheKktMultiplierAndKeepTheConstraints) 
 // What the QP on the feet is built from: the contact wrenches and R's joint and base accelerations
 // as affine functions of R's torques, against the dense KKT solve.
 TEST_F(CoupledDynamicsTest, RobotTorqueMapsMatchTheKktSolve) {
-  for (int n = 0; n < 20; ++n) {
+  for (int n = 0; n < 21; ++n) {
     randomize(H_);
     randomize(R_);
-    const ContactSet contacts = contact_set(n % 2 == 0 ? 1 : 3);  // on the feet
+    const int which[3] = {1, 3, 4};  // on the feet
+    const ContactSet contacts = contact_set(which[n % 3]);
     make_consistent(contacts);
     coupled_.update(contacts, H_.d, R_.d);
     const Joints tau_H = random_torque(20.0), tau_R = random_torque(20.0);
@@ -203,6 +211,82 @@ TEST_F(CoupledDynamicsTest, RobotTorqueMapsMatchTheKktSolve) {
     const Eigen::Matrix<double, 6, 1> dnu_base = Hbase * tau_R + a0_base;
     const Eigen::Matrix<double, 6, 1> dnu_base_ref = ref.dV.segment<6>(kNv);
     EXPECT_LT((dnu_base - dnu_base_ref).norm(), 1e-9 * (1.0 + dnu_base_ref.norm()));
+  }
+}
+
+// The bar's loop (ContactKind::kRobotLoop) against R's own kinematics, by finite differences
+// along nu: its rows are the velocity of R's left hand less that of the right hand's point at
+// it, and their angular velocities' difference; dQ V is that velocity's rate at constant nu; and
+// its wrench acts as robot_sides says, +f on the left hand, -f on the right hand's point.
+TEST_F(CoupledDynamicsTest, TheBarsLoopRowsAreTheHandsRelativeMotion) {
+  const int left = id(Frame::l_hand_contact), right = id(Frame::r_hand_contact);
+  for (int n = 0; n < 5; ++n) {
+    randomize(H_);
+    randomize(R_);
+    ContactSet set;
+    // The loop made a little off the current pose, as after the grips gave since the grasp.
+    const Eigen::Vector3d made_at = R_.d.frame_position_m[left] + 0.01 * Eigen::Vector3d::Random();
+    set.add_robot_loop(left, right, R_.d.frame_rotation[right], R_.d.frame_position_m[right],
+                       made_at);
+    const Eigen::Vector3d offset = set[0].loop_offset_m;
+    coupled_.update(set, H_.d, R_.d);
+    ASSERT_EQ(coupled_.rows(), 6);
+    EXPECT_TRUE(coupled_.QH().isZero(0.0)) << "the loop does not touch the partner";
+
+    // The configuration moved along nu for dt (base linear velocity and angular velocity in
+    // world axes: the mixed convention), and what the loop's rows measure there.
+    auto moved = [&](double dt) {
+      Agent a = R_;
+      a.q.base_position_m += dt * R_.nu.head<3>();
+      const Eigen::Vector3d w = R_.nu.segment<3>(3);
+      a.q.base_rotation =
+          Eigen::AngleAxisd(dt * w.norm(), w.normalized()).toRotationMatrix() * R_.q.base_rotation;
+      a.q.joint_positions_rad += dt * R_.nu.tail<kN>();
+      Model::update_all(a.q, R_.nu, a.d);
+      return a;
+    };
+    auto gap = [&](const Agent& a) {  // left hand's origin less the right hand's point
+      return Eigen::Vector3d(a.d.frame_position_m[left] - a.d.frame_position_m[right] -
+                             a.d.frame_rotation[right] * offset);
+    };
+    auto turn = [](const Eigen::Matrix3d& to, const Eigen::Matrix3d& from) {  // world axes
+      const Eigen::AngleAxisd aa(to * from.transpose());
+      return Eigen::Vector3d(aa.angle() * aa.axis());
+    };
+    const double dt = 1e-6;
+    const Agent ahead = moved(dt), behind = moved(-dt);
+    Eigen::Matrix<double, 6, 1> rate;
+    rate.head<3>() = (gap(ahead) - gap(behind)) / (2.0 * dt);
+    rate.tail<3>() = (turn(ahead.d.frame_rotation[left], behind.d.frame_rotation[left]) -
+                      turn(ahead.d.frame_rotation[right], behind.d.frame_rotation[right])) /
+                     (2.0 * dt);
+    const Eigen::Matrix<double, 6, 1> Qnu = coupled_.QR() * R_.nu;
+    EXPECT_LT((Qnu - rate).norm(), 1e-6 * (1.0 + rate.norm())) << "Q nu\n" << Qnu << "\n" << rate;
+
+    // dQ V: the rate of Q nu at constant nu.
+    Coupled ahead_c, behind_c;
+    ahead_c.update(set, H_.d, ahead.d);
+    behind_c.update(set, H_.d, behind.d);
+    const Eigen::Matrix<double, 6, 1> dQV_fd =
+        (ahead_c.QR() * R_.nu - behind_c.QR() * R_.nu) / (2.0 * dt);
+    EXPECT_LT((coupled_.dQV() - dQV_fd).norm(), 1e-5 * (1.0 + dQV_fd.norm()))
+        << "dQ V\n"
+        << coupled_.dQV() << "\n"
+        << dQV_fd;
+
+    // Q^T f: +f on the left hand at its origin, -f on the right hand's point there.
+    std::array<pact::firmware::RobotSide, 2> sides;
+    ASSERT_EQ(pact::firmware::robot_sides(set[0], sides), 2);
+    EXPECT_EQ(sides[0].frame, left);
+    EXPECT_EQ(sides[1].frame, right);
+    Eigen::Matrix<double, 6, 1> f = Eigen::Matrix<double, 6, 1>::Random();
+    const Eigen::Vector3d r = R_.d.frame_rotation[right] * offset;  // right origin to the point
+    Eigen::Matrix<double, 6, 1> f_right;  // -f moved to the right hand's origin
+    f_right.head<3>() = sides[1].sign * f.head<3>();
+    f_right.tail<3>() = sides[1].sign * (f.tail<3>() + r.cross(f.head<3>()));
+    const Dofs expected = sides[0].sign * R_.d.frame_jacobian[left].transpose() * f +
+                          R_.d.frame_jacobian[right].transpose() * f_right;
+    EXPECT_LT((coupled_.QR().transpose() * f - expected).norm(), 1e-12 * (1.0 + expected.norm()));
   }
 }
 

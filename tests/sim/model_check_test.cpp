@@ -93,6 +93,26 @@ TEST(ModelCheck, LeaningTheJointsOnTheirStopsAreHeldByTheirStops) {
   EXPECT_LT(held[1][kJointAccel].p99, 0.6 * free[1][kJointAccel].p99);
 }
 
+// On the feet, the bar's loop between the robot's hands (ContactModel::rigid_bar_loop, the
+// check's model 5) against the controller's model on the same ticks. In the lift it predicts
+// the partner's hands nearly still, as the bar holds them (measured 3.8 -> 1.0 m/s^2 RMS), and
+// the momentum rate and the joint accelerations better (10.1 -> 8.9 N, 48 -> 40 rad/s^2); but
+// the robot's hand forces worse while the feet load (state 3: 11.6 -> 15.3 N), the squeeze the
+// plant's grips give under being the loop's instantaneous internal force.
+TEST(ModelCheck, OnTheFeetTheBarsLoopHoldsThePartnersHandsButNotTheGripsSqueeze) {
+  const pact::demo::ModelCheck check = seated_check(10.0);
+  const pact::demo::ModelCheckTable own = pact::demo::model_check_table(check, 0);
+  const pact::demo::ModelCheckTable loop = pact::demo::model_check_table(check, 5);
+  constexpr int kLinearRate = pact::hal::kNumWrenchSites, kJointAccel = kLinearRate + 2;
+  constexpr int kPartnerHands = kLinearRate + 4;
+  constexpr int kLeftHand = static_cast<int>(pact::hal::WrenchSite::kLeftHand);
+  ASSERT_GT(own[3][kLinearRate].ticks, 4000) << "the lift reached and held";
+  EXPECT_LT(loop[3][kPartnerHands].rms, 0.5 * own[3][kPartnerHands].rms);
+  EXPECT_LT(loop[3][kLinearRate].rms, own[3][kLinearRate].rms);
+  EXPECT_LT(loop[3][kJointAccel].rms, own[3][kJointAccel].rms);
+  EXPECT_GT(loop[2][kLeftHand].rms, 1.2 * own[2][kLeftHand].rms);
+}
+
 TEST(ModelCheck, TheTableGivesEachStateReached) {
   pact::demo::ModelCheck check;
   pact::demo::ModelCheckTick a, b;

@@ -67,11 +67,12 @@ class ModelAlternatives {
     ModelPrediction p;
     p.momentum_rate = A * tau_R + b_H + c_rest;
     for (int i = 0; i < set.count(); ++i) {
-      const int site = set[i].robot_wrench_site;
-      if (site < 0) continue;
-      // The model's mutual wrench is the one R applies on H: on R's hand it is minus.
-      const double sign = set[i].kind == firmware::ContactKind::kMutual ? -1.0 : 1.0;
-      p.force_N[site] += sign * f.template segment<3>(6 * i);
+      std::array<firmware::RobotSide, 2> sides;
+      const int n = firmware::robot_sides(set[i], sides);
+      for (int k = 0; k < n; ++k) {
+        const int site = firmware::wrench_site_of<ModelR>(sides[k].frame);
+        if (site >= 0) p.force_N[site] += sides[k].sign * f.template segment<3>(6 * i);
+      }
     }
     typename Coupled::DofsR dnu;
     coupled_->robot_accelerations(tau_R, dnu);

@@ -34,16 +34,17 @@ struct ModelPrediction {
 
 // The models the check compares: the controller's own, as its tick used it, and the scene's
 // contacts modelled other ways on the same tick (model_alternatives.hpp).
-inline constexpr int kModelCheckModels = 5;
+inline constexpr int kModelCheckModels = 6;
 inline constexpr std::array<const char*, kModelCheckModels> kModelCheckModelNames = {
     "the controller's model (seated: compliant grips, the bar's share of the partner's hands; "
-    "on the feet the design note's; rigid "
-    "soles and thighs, the feet too when seated)",
+    "on the feet the design note's; rigid soles and thighs, the feet too when seated)",
     "every contact compliant (soles and thighs with the bench's contact material)",
     "rigid contacts, seated on the thighs alone (the design note's)",
     "the controller's model, and the robot's joints on their stops held (end_stops.hpp)",
     "the controller's model without the bar's share of the partner's hand forces (the pairs "
-    "alone)"};
+    "alone)",
+    "the controller's model, and on the feet the bar's loop between the robot's hands "
+    "(ContactModel::rigid_bar_loop)"};
 
 struct ModelCheckTick {
   double time_s = 0.0;

@@ -212,12 +212,15 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   const bool ready = controller->init(*sensors);
   auto alternatives = std::make_unique<ModelAlternatives<Model, Model>>();
   // The model check's alternatives (kModelCheckModelNames): every contact compliant with the
-  // bench's material, and the design note's rigid contacts on the thighs alone.
+  // bench's material, the design note's rigid contacts on the thighs alone, and the
+  // controller's model with the bar's loop.
   firmware::ContactModel compliant_scene = cc.contact_model;
   compliant_scene.point_stiffness_N_m = pc.contact.stiffness_N_m;
   compliant_scene.point_damping_N_s_m = pc.contact.damping_N_s_m;
   compliant_scene.design_note_on_feet = false;
   const firmware::ContactModel design_note = firmware::ContactModel::design_note();
+  firmware::ContactModel with_loop = cc.contact_model;
+  with_loop.rigid_bar_loop = true;
   const firmware::EndStopModel robot_stops_held{};
   // The partner's hand frames and their positions a tick ago and now, for the model check.
   const int kPartnerHands[2] = {static_cast<int>(Model::FrameId::l_hand_contact),
@@ -256,13 +259,15 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
       const firmware::ContactSet& cs = controller->contacts();
       const auto& sites = scene.robot.sites.wrench_frame;
       for (int i = 0; i < cs.count() && i < status.contact_count; ++i) {
-        if (cs[i].kind == firmware::ContactKind::kPartnerEnvironment) continue;
-        // The model's mutual wrench is the one R applies on H: on R's hand it is minus.
-        const double sign = cs[i].kind == firmware::ContactKind::kMutual ? -1.0 : 1.0;
-        for (int site = 0; site < hal::kNumWrenchSites; ++site) {
-          if (sites[site] != cs[i].robot_frame) continue;
-          for (int k = 0; k < 3; ++k)
-            check.model[0].force_N[site](k) += sign * status.contact_wrenches[6 * i + k];
+        std::array<firmware::RobotSide, 2> sides;
+        const int n = firmware::robot_sides(cs[i], sides);
+        for (int side = 0; side < n; ++side) {
+          for (int site = 0; site < hal::kNumWrenchSites; ++site) {
+            if (sites[site] != sides[side].frame) continue;
+            for (int k = 0; k < 3; ++k)
+              check.model[0].force_N[site](k) +=
+                  sides[side].sign * status.contact_wrenches[6 * i + k];
+          }
         }
       }
       for (int k = 0; k < 6; ++k) check.model[0].momentum_rate(k) = status.chi_rate_model[k];
@@ -325,13 +330,16 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
                              Eigen::Vector3d(f[0], f[1], f[2]))
                                 .z();
     }
-    // The model's mutual wrenches are those R applies on H: the force on R's hand is minus.
+    // The model's force on each hand: the sum over the contacts at its frame (robot_sides).
     const firmware::ContactSet& contacts = controller->contacts();
     for (int i = 0; i < contacts.count() && i < status.contact_count; ++i) {
-      if (contacts[i].kind != firmware::ContactKind::kMutual) continue;
-      for (int s = 0; s < 2; ++s) {
-        if (contacts[i].robot_frame == frames[site_hands[s]])
-          t.hand_force_x_model_N[s] -= status.contact_wrenches[6 * i];
+      std::array<firmware::RobotSide, 2> sides;
+      const int n = firmware::robot_sides(contacts[i], sides);
+      for (int side = 0; side < n; ++side) {
+        for (int s = 0; s < 2; ++s) {
+          if (sides[side].frame == frames[site_hands[s]])
+            t.hand_force_x_model_N[s] += sides[side].sign * status.contact_wrenches[6 * i];
+        }
       }
     }
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
@@ -412,6 +420,9 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         check.model[4] =
             alternatives->predict(*controller, cc.contact_model, sensors->robot, sensors->partner,
                                   status.torque_command_Nm, pc.period_s, nullptr, false);
+        check.model[5] =
+            alternatives->predict(*controller, with_loop, sensors->robot, sensors->partner,
+                                  status.torque_command_Nm, pc.period_s);
       }
       check.plant.momentum_rate =
           (plant.centroidal_momentum(sim::Agent::kRobot) - momentum_before) / pc.period_s;

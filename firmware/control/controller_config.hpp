@@ -70,7 +70,6 @@ struct BaseOrientationTask {
   double weight = 3.0;          // per (rad/s^2)^2, against the momentum rows' N^2 and (N m)^2
   double stiffness_1_s2 = 5.0;  // slow, overdamped: it corrects a lean over seconds
   double damping_1_s = 15.0;
-  bool roll = true;  // off: pitch only
 };
 
 // A joint-torque feedback on the pelvis's tilt once standing, added to the QP's answer, whose
@@ -78,7 +77,8 @@ struct BaseOrientationTask {
 // the torso pitch -stiffness * u, u = -(pitch error + damping * its rate), the error from the
 // pelvis's reference (upright, reached from the tilt at the start along the tasks' ramp; the
 // base-orientation task's reference too), both turning the pelvis
-// against the chest; roll likewise on the hip and torso roll joints; and the torso's yaw joint
+// against the chest; roll likewise on the hip and torso roll joints (with pitch alone mass-error
+// seeds 5 and 7 with noise stood 13 degrees rolled); and the torso's yaw joint
 // a PD toward zero. The base-orientation and posture tasks alone leave the pelvis where it is:
 // the accelerations they ask for are met in the coupled model, whose bar gives way where the
 // plant's rigid one does not, so the torque planned for them ends as the bar's internal force,
@@ -89,7 +89,6 @@ struct PelvisTiltFeedback {
   bool enabled = true;
   double stiffness_Nm_rad = 10.0;  // per hip and on the torso
   double damping_s = 0.5;          // without it seeds 6 and 7 fell in the first standing second
-  bool roll = true;                // pitch alone: seeds 5 and 7 with noise stood 13 degrees rolled
   // The torso's yaw: without it seeds 16 and 17 twisted onto its stop (0.87 rad) and fell.
   double yaw_stiffness_Nm_rad = 10.0;
 };
@@ -233,14 +232,12 @@ struct ControllerConfig {
   // at zero while the CoM moves forward, the centroidal angular momentum allows only
   // counter-rotations (pelvis forward, chest back) and the CoM stayed 10 cm behind its target.
   double lean_angular_weight = 0.0;
-  // On the feet, solve the law as a QP with the soles' friction and CoP limits, the torque
-  // limits and the joint ranges. Off: saturate the ankles at the torque the sole can react
-  // within cop_box_m (cop_guard) and re-solve for the joints over their limits.
-  bool contact_qp = true;
+  // On the feet the law is solved as a QP with the soles' friction and CoP limits (within
+  // cop_box_m), the torque limits and the joint ranges (SitToStandController::solve_on_feet).
   QpSettings qp{};
-  bool cop_guard = true;
   CopBox cop_box_m{};
-  // Rounds of re-solving the law with the saturated joints held at their limits (0: clip only).
+  // Seated, rounds of re-solving the law with the saturated joints held at their limits (0: clip
+  // only).
   int saturation_resolves = 2;
   double torque_limit_Nm = 60.0;       // saturation; the model's effort limit if lower
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state

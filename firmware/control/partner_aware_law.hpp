@@ -23,9 +23,7 @@ struct LawGains {
   Eigen::Matrix<double, P, P> K_d = Eigen::Matrix<double, P, P>::Identity();  // V's weight
   Eigen::Matrix<double, P, P> K_p = Eigen::Matrix<double, P, P>::Identity();  // integral
   Eigen::Matrix<double, P, P> K_D = Eigen::Matrix<double, P, P>::Identity();  // damping
-  double pinv_damping = 0.07;  // lambda of the damped pseudo-inverse; 0 = exact
-  // Weight the pseudo-inverse by each joint's inertia (see compute()); false: unweighted.
-  bool inertia_weighted = true;
+  double pinv_damping = 0.07;    // lambda of the damped pseudo-inverse; 0 = exact
   double min_error_norm = 1e-9;  // below it chi~par = 0 and alpha = 0
 };
 
@@ -49,7 +47,7 @@ class PartnerAwareLaw {
   // written without forming the N x N projector.
   //
   // pinv is W^-1 Delta^T (Delta W^-1 Delta^T + lambda^2 I)^-1 with a diagonal W^-1 =
-  // `weight_inv` (each joint's own inertia, M_jj, when inertia_weighted; ones otherwise). Any
+  // `weight_inv` (the controller's: each joint's own inertia M_jj seated, ones on the feet). Any
   // right inverse keeps Delta tau = -bracket, so the Lyapunov equality holds for every W; the
   // unweighted one (the design note's) minimizes |tau| and so drives the lightest links
   // (feet, hands) hardest, because a torque there accelerates them most. Weighting by M_jj

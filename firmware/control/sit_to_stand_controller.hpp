@@ -143,11 +143,6 @@ class SitToStandController {
   // accel_cap are left out (not near).
   void add_joint_range_limits(const Sensors& s) noexcept;
 
-  // On the feet, an ankle torque beyond what the sole can react (its normal force times the
-  // distance from the ankle to the edge of the CoP box) tips the foot over its edge: the
-  // paper's law has no such limit, so the ankles are saturated there.
-  void limit_ankles_to_cop(const Sensors& s, JointsR& limit) const noexcept;
-
   bool estimate_ok(const Sensors& s, bool wrenches) noexcept;
 
   // Both agents' base from kinematics, then their full dynamics.

@@ -161,7 +161,7 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
         dR_.gravity_forces(6 + j) + kp_(j) * (posture(j) - x.position_rad) - kd * x.velocity_rad_s;
   }
   JointsR tau, weight_inv = JointsR::Ones();
-  if (config_.law.inertia_weighted && robot_contacts_ == RobotContacts::kUpperLegs) {
+  if (robot_contacts_ == RobotContacts::kUpperLegs) {
     // Normalized to a mean of 1, so that the pseudo-inverse's damping keeps the scale it has
     // unweighted (the joints' inertias are 1e-3 to 1 kg m^2: unscaled, lambda would swamp
     // the task and leave a steady CoM error).
@@ -176,10 +176,9 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
   limited_ = 0;
   qp_result_ = {};
   qp_ran_ = false;
-  if (config_.contact_qp && robot_contacts_ == RobotContacts::kFeet) {
+  if (robot_contacts_ == RobotContacts::kFeet) {
     solve_on_feet(s, posture, tau_0, weight_inv, tau);
   } else {
-    if (config_.cop_guard && robot_contacts_ == RobotContacts::kFeet) limit_ankles_to_cop(s, limit);
     resolve_saturated(A, b_H, c, leaning, limit, tau_0, weight_inv, tau);
   }
   for (int j = 0; j < kNR; ++j) {
@@ -293,7 +292,7 @@ template <typename ModelH, typename ModelR>
 inline void SitToStandController<ModelH, ModelR>::add_base_orientation_task(
     const PelvisError& e, Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept {
   const BaseOrientationTask& g = config_.base_orientation;
-  for (int k = g.roll ? 0 : 1; k < 2; ++k) {
+  for (int k = 0; k < 2; ++k) {
     const JointsR h = qp_base_H_.row(3 + k).transpose();
     const double target = -g.stiffness_1_s2 * e.angle_rad(k) - g.damping_1_s * e.rate_rad_s(k);
     const double w = standing_ramp_ * g.weight;
@@ -312,13 +311,11 @@ inline void SitToStandController<ModelH, ModelR>::pelvis_tilt_torque(
   offset(static_cast<int>(J::l_hip_pitch)) += u_pitch;
   offset(static_cast<int>(J::r_hip_pitch)) += u_pitch;
   offset(static_cast<int>(J::torso_pitch)) -= u_pitch;
-  if (g.roll) {
-    // The signs that held in the plant; with each of the three other sets tried it fell.
-    const double u_roll = k * (-e.angle_rad(0) - g.damping_s * e.rate_rad_s(0));
-    offset(static_cast<int>(J::l_hip_roll)) -= u_roll;
-    offset(static_cast<int>(J::r_hip_roll)) -= u_roll;
-    offset(static_cast<int>(J::torso_roll)) += u_roll;
-  }
+  // The roll signs that held in the plant; with each of the three other sets tried it fell.
+  const double u_roll = k * (-e.angle_rad(0) - g.damping_s * e.rate_rad_s(0));
+  offset(static_cast<int>(J::l_hip_roll)) -= u_roll;
+  offset(static_cast<int>(J::r_hip_roll)) -= u_roll;
+  offset(static_cast<int>(J::torso_roll)) += u_roll;
   // The torso's yaw toward zero, its standing posture: a joint PD.
   const hal::JointSample& yaw = s.robot.joints[static_cast<int>(J::torso_yaw)];
   offset(static_cast<int>(J::torso_yaw)) -= standing_ramp_ * g.yaw_stiffness_Nm_rad *
@@ -432,26 +429,6 @@ inline void SitToStandController<ModelH, ModelR>::add_joint_range_limits(
     if (amin > -g.range_accel_cap_rad_s2)
       qp_.add(H.row(j).transpose(), std::min(amin, g.range_accel_cap_rad_s2) - a0(j),
               kQpKeyRange + 2 * j + 1);
-  }
-}
-
-template <typename ModelH, typename ModelR>
-inline void SitToStandController<ModelH, ModelR>::limit_ankles_to_cop(
-    const Sensors& s, JointsR& limit) const noexcept {
-  using FR = typename ModelR::FrameId;
-  using J = typename ModelR::Joint;
-  const struct {
-    hal::WrenchSite site;
-    FR frame;
-    J pitch, roll;
-  } feet[2] = {{hal::WrenchSite::kLeftFoot, FR::l_sole, J::l_ankle_pitch, J::l_ankle_roll},
-               {hal::WrenchSite::kRightFoot, FR::r_sole, J::r_ankle_pitch, J::r_ankle_roll}};
-  const CopBox& box = config_.cop_box_m;
-  for (const auto& f : feet) {
-    const double fz = std::max(0.0, world_force(s.robot.wrench(f.site), f.frame).z());
-    const int p = static_cast<int>(f.pitch), r = static_cast<int>(f.roll);
-    limit(p) = std::min(limit(p), fz * std::min(-box.x_min, box.x_max));
-    limit(r) = std::min(limit(r), fz * std::min(-box.y_min, box.y_max));
   }
 }
 

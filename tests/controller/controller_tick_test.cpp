@@ -264,7 +264,6 @@ void expect_soles_within_limits_now(const Controller& controller, const TickStat
 
 // Checks every sole limit of the QP on the feet, on a controller built from `config`.
 void expect_soles_within_limits(const pact::firmware::ControllerConfig& config) {
-  ASSERT_TRUE(config.contact_qp);
   const auto owned = std::make_unique<Controller>(config);  // 140 kB: not on the stack
   Controller& controller = *owned;
   ASSERT_TRUE(controller.init(seated_frame(0.0)));
@@ -388,32 +387,6 @@ TEST_F(ControllerTick, OnTheFeetTheQpAllocatesNothing) {
   }
   EXPECT_GT(ticks, 100);
   EXPECT_EQ(allocations, 0u);
-}
-
-// The guard is what runs on the feet without the QP (contact_qp off).
-TEST(ControllerTickGuard, OnTheFeetAnklesStayWithinWhatTheSolesCanReact) {
-  pact::firmware::ControllerConfig config;
-  config.contact_qp = false;
-  auto controller = std::make_unique<Controller>(config);  // too large for the stack
-  ASSERT_TRUE(controller->init(seated_frame(0.0)));
-  Commands cmd;
-  TickStatus status;
-  const J ankles[4] = {J::l_ankle_pitch, J::l_ankle_roll, J::r_ankle_pitch, J::r_ankle_roll};
-  const pact::firmware::CopBox box;
-  int limited = 0;
-  // The soles carry 10 N each once on the feet: |tau| <= 10 N times the distance to the edge.
-  const int checked = run_onto_the_feet(*controller, cmd, status, [&] {
-    for (int a = 0; a < 4; ++a) {
-      const double arm =
-          a % 2 == 0 ? std::min(-box.x_min, box.x_max) : std::min(-box.y_min, box.y_max);
-      const int j = static_cast<int>(ankles[a]);
-      EXPECT_LE(std::abs(cmd.joints[j].setpoint), 10.0 * arm + 1e-9) << Model::kJointNames[j];
-      limited += (status.torque_limited_joints >> j) & 1u;
-    }
-  });
-  ASSERT_GE(checked, 0) << "a fault on the way onto the feet";
-  EXPECT_GT(checked, 100) << "the state machine reached the feet";
-  EXPECT_GT(limited, 0) << "the guard was active, not merely unneeded";
 }
 
 // An unfinished QP's last iterate can lie far outside every bound; the controller holds the

@@ -27,6 +27,7 @@
 #include "control/standing_ramp.hpp"
 #include "control/tick_status.hpp"
 #include "estimation/base_estimator.hpp"
+#include "pact/hal/clock.hpp"
 #include "pact/hal/command_frame.hpp"
 #include "pact/hal/sensor_frame.hpp"
 #include "statemachine/sit_to_stand.hpp"
@@ -61,6 +62,10 @@ class SitToStandController {
   void raise_fault(std::uint32_t bits) noexcept { faults_ |= bits; }
 
   void tick(const Sensors& s, Commands& cmd, TickStatus& st) noexcept;
+
+  // The QP's solves are timed on this clock for the status (nullptr: not timed). A wall clock:
+  // a simulated plant's clock stands still within a tick.
+  void time_solves_on(const hal::Clock* clock) noexcept { solve_clock_ = clock; }
 
   std::uint32_t faults() const noexcept { return faults_; }
   // Ticks on the feet whose QP ended infeasible or unfinished (the last optimal torque was held).
@@ -187,6 +192,9 @@ class SitToStandController {
   MomentumTask task_;
   PartnerAwareLaw<6, kNR> law_;
   LawTerms<6> terms_;
+  Vector6 b_H_ = Vector6::Zero();  // the partner's share of the momentum rate, this tick
+  const hal::Clock* solve_clock_ = nullptr;
+  std::int64_t qp_solve_ns_ = 0;
   Vector6 chi_rate_model_ = Vector6::Zero();
   MomentumObserver observer_;
   Vector6 observer_bias_ = Vector6::Zero();  // the observer's estimate, as added to c this tick

@@ -128,6 +128,7 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
   Vector6 b_H, c;
   coupled_.set_partner_torques(tau_H);
   coupled_.robot_momentum_task(A, b_H, c);
+  b_H_ = b_H;
   const bool was_standing = standing_;
   standing_ = standing_after_lift(s.time_s);
   if (standing_ && !was_standing) {
@@ -176,6 +177,7 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
   limited_ = 0;
   qp_result_ = {};
   qp_ran_ = false;
+  qp_solve_ns_ = 0;
   if (robot_contacts_ == RobotContacts::kFeet) {
     solve_on_feet(s, posture, tau_0, weight_inv, tau);
   } else {
@@ -259,7 +261,9 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
     qp_.add(-JointsR::Unit(j), -torque_limit_(j) + offset(j), kQpKeyTorque + 2 * j + 1);
   }
   add_joint_range_limits(s);
+  const std::int64_t solve_start_ns = solve_clock_ != nullptr ? solve_clock_->now_ns() : 0;
   qp_result_ = qp_.solve(P, q, tau, config_.qp.max_iterations);
+  if (solve_clock_ != nullptr) qp_solve_ns_ = solve_clock_->now_ns() - solve_start_ns;
   qp_ran_ = true;
   const auto& result = qp_result_;
   // An infeasible or unfinished QP leaves its last iterate, which is dual feasible but can be
@@ -727,12 +731,14 @@ inline void SitToStandController<ModelH, ModelR>::fill_status(const Sensors& s, 
   st.qp_iterations = qp_result_.iterations;
   st.qp_active_constraints = qp_result_.active;
   st.qp_optimal = qp_ran_ && qp_result_.status == Qp::Status::kOptimal;
+  st.qp_solve_time_s = 1e-9 * static_cast<double>(qp_solve_ns_);
   for (int k = 0; k < 6; ++k) {
     st.chi[k] = dR_.centroidal_momentum(k);
     st.chi_desired[k] = task_.desired()(k);
     st.chi_error[k] = task_.error()(k);
     st.chi_rate_model[k] = chi_rate_model_(k);
     st.momentum_rate_bias[k] = observer_bias_(k);
+    st.partner_momentum_rate[k] = b_H_(k);
   }
   const auto ref = com_reference_.sample(s.time_s);
   for (int k = 0; k < 3; ++k) {

@@ -49,6 +49,9 @@ struct TickStatus {
   // The momentum observer's estimate of the model's error on that rate, included in it (zero
   // when the observer is off or not yet acting).
   std::array<double, 6> momentum_rate_bias{};
+  // b_H: the partner's share of that rate, what its measured torques do to the robot's
+  // momentum through the coupled model (N, N m); alpha is it along the task error.
+  std::array<double, 6> partner_momentum_rate{};
   std::array<double, 3> com_m{};
   std::array<double, 3> com_desired_m{};
 
@@ -72,6 +75,8 @@ struct TickStatus {
   int qp_iterations = 0;
   int qp_active_constraints = 0;
   bool qp_optimal = false;
+  // The QP's solve on the clock given to SitToStandController::time_solves_on (0 without one).
+  double qp_solve_time_s = 0.0;
   double compute_time_s = 0.0;  // filled by the loop that times the tick
 };
 

@@ -168,6 +168,11 @@ class FixedRateLoop {
     r.foot_force_z_world_N = status_.foot_force_z_world_N;
     r.seat_force_z_world_N = status_.seat_force_z_world_N;
     r.base_tilt_rad = status_.base_tilt_rad;
+    r.dV_sent = status_.dV_sent;
+    for (int k = 0; k < 6; ++k) r.partner_momentum_rate[k] = status_.partner_momentum_rate[k];
+    r.qp_solve_ns = static_cast<std::int64_t>(status_.qp_solve_time_s * 1e9);
+    r.qp_iterations = static_cast<std::uint32_t>(status_.qp_iterations);
+    r.qp_active_constraints = static_cast<std::uint32_t>(status_.qp_active_constraints);
     for (int j = 0; j < kRobotJoints; ++j)
       r.robot_torque_command_Nm[j] = status_.torque_command_Nm[j];
     for (int j = 0; j < kPartnerJoints; ++j) {

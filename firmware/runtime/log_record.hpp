@@ -9,7 +9,7 @@
 namespace pact::firmware {
 
 inline constexpr std::array<char, 8> kLogMagic = {'P', 'A', 'C', 'T', 'L', 'O', 'G', '\0'};
-inline constexpr std::uint32_t kLogVersion = 1;
+inline constexpr std::uint32_t kLogVersion = 2;
 inline constexpr int kLogMaxJoints = 32;
 
 struct LogHeader {
@@ -42,9 +42,15 @@ struct LogRecord {
   double V = 0.0;
   std::array<double, 3> left_hand_force_world_N{};
   std::array<double, 3> right_hand_force_world_N{};
-  std::array<double, 2> foot_force_z_world_N{};  // left, right
-  double seat_force_z_world_N = 0.0;             // both upper legs
-  double base_tilt_rad = 0.0;                    // of the estimated base
+  std::array<double, 2> foot_force_z_world_N{};   // left, right
+  double seat_force_z_world_N = 0.0;              // both upper legs
+  double base_tilt_rad = 0.0;                     // of the estimated base
+  double dV_sent = 0.0;                           // for the torque sent (TickStatus)
+  std::array<double, 6> partner_momentum_rate{};  // b_H [N; N m]
+  // The QP on the feet (zero seated): its solve time, iterations and active constraints.
+  std::int64_t qp_solve_ns = 0;
+  std::uint32_t qp_iterations = 0;
+  std::uint32_t qp_active_constraints = 0;
   std::array<double, kLogMaxJoints> robot_torque_command_Nm{};
   std::array<double, kLogMaxJoints> partner_torque_measured_Nm{};
 };

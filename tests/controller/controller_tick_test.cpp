@@ -389,6 +389,51 @@ TEST_F(ControllerTick, OnTheFeetTheQpAllocatesNothing) {
   EXPECT_EQ(allocations, 0u);
 }
 
+// A clock that moves 1 us each time it is read: a solve timed on it takes exactly 1 us.
+class SteppingClock final : public pact::hal::Clock {
+ public:
+  std::int64_t now_ns() const noexcept override { return now_ns_ += 1000; }
+  pact::hal::Status sleep_until_ns(std::int64_t) noexcept override {
+    return pact::hal::Status::kOk;
+  }
+
+ private:
+  mutable std::int64_t now_ns_ = 0;
+};
+
+// The status carries what the tick did: b_H, the partner's share of the momentum rate, as the
+// coupled model gives it for the partner's measured torques, and the QP's solve time on the
+// clock it was given, on the feet only (seated there is no QP), with its iterations.
+TEST(ControllerTickQp, TheStatusCarriesThePartnersShareAndTheQpsSolve) {
+  auto controller = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
+  SteppingClock clock;
+  controller->time_solves_on(&clock);
+  const Sensors seated = seated_frame(0.0);
+  ASSERT_TRUE(controller->init(seated));
+  Commands cmd;
+  TickStatus status;
+  Sensors next = seated_frame(0.001);
+  controller->tick(next, cmd, status);
+  ASSERT_EQ(status.faults, 0u);
+  EXPECT_EQ(status.qp_solve_time_s, 0.0) << "seated: no QP";
+  auto expect_partner_share = [&](const Sensors& s) {
+    Eigen::Matrix<double, Model::kNumJoints, 1> tau_H;
+    for (int j = 0; j < Model::kNumJoints; ++j) tau_H(j) = s.partner.joints[j].torque_Nm;
+    Eigen::Matrix<double, 6, Model::kNumJoints> A;
+    Eigen::Matrix<double, 6, 1> b_H, c;
+    controller->coupled().robot_momentum_task(tau_H, A, b_H, c);
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(status.partner_momentum_rate[k], b_H(k)) << k;
+  };
+  expect_partner_share(next);
+  int on_feet = 0;
+  run_onto_the_feet(*controller, cmd, status, [&] {
+    EXPECT_DOUBLE_EQ(status.qp_solve_time_s, 1e-6);
+    EXPECT_GT(status.qp_iterations, 0);
+    ++on_feet;
+  });
+  EXPECT_GT(on_feet, 100);
+}
+
 // An unfinished QP's last iterate can lie far outside every bound; the controller holds the
 // last optimal torque instead. With the iteration cap cut, some solves on the feet finish and
 // some do not: each tick whose solve failed repeats the tick before's command exactly.

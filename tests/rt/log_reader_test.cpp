@@ -57,7 +57,7 @@ TEST(LogReader, AnotherRecordLayoutIsRefusedWithBothVersions) {
   Log log;
   std::string error;
   EXPECT_FALSE(read_log(path, log, error));
-  EXPECT_NE(error.find("with 64-byte records; this tool reads version 1"), std::string::npos)
+  EXPECT_NE(error.find("with 64-byte records; this tool reads version 2"), std::string::npos)
       << error;
   std::remove(path.c_str());
 }

@@ -176,6 +176,13 @@ void print_summary(const RunOptions& o, const RunSummary& r, const std::string& 
       std::printf("  %d: %.1f / %.0f", s + 1, r.tick_mean_us[s], r.tick_max_us[s]);
   }
   std::printf("\n");
+  if (r.qp_ticks > 0) {
+    std::printf(
+        "  QP on the feet per tick: solve %.1f / %.0f us (mean / max), iterations %.1f / %d, "
+        "%.1f constraints active on average, %llu failed (the last torque held)\n",
+        r.qp_solve_mean_us, r.qp_solve_max_us, r.qp_iterations_mean, r.qp_iterations_max,
+        r.qp_active_mean, static_cast<unsigned long long>(r.qp_failures));
+  }
   std::printf("  real-time factor %.1f (%.1f s wall for %.1f s simulated)\n", r.real_time_factor,
               r.wall_time_s, o.duration_s);
   const sim::PlantCost& pc = r.plant_cost;

@@ -12,6 +12,7 @@
 #include "base_lean.hpp"
 #include "control/sit_to_stand_controller.hpp"
 #include "model_alternatives.hpp"
+#include "pact/hal/posix/monotonic_clock.hpp"
 #include "pact/sim/plant.hpp"
 #include "pact/sim/sim_backend.hpp"
 #include "pact_icub_algorithms.hpp"
@@ -210,6 +211,8 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   backend.read(*sensors);
   driver.start(sensors->partner);
   const bool ready = controller->init(*sensors);
+  const hal::posix::MonotonicClock wall_clock;  // the plant's own clock stands still in a tick
+  controller->time_solves_on(&wall_clock);
   auto alternatives = std::make_unique<ModelAlternatives<Model, Model>>();
   // The model check's alternatives (kModelCheckModelNames): every contact compliant with the
   // bench's material, the design note's rigid contacts on the thighs alone, and the
@@ -293,6 +296,16 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
       summary.tick_mean_us[st - 1] += tick_us;  // a sum until the end of the run
       summary.tick_max_us[st - 1] = std::max(summary.tick_max_us[st - 1], tick_us);
       ++summary.tick_count[st - 1];
+    }
+    if (status.faults == 0 && (status.state == firmware::SitToStandState::kTransferToFeet ||
+                               status.state == firmware::SitToStandState::kLift)) {
+      const double solve_us = 1e6 * status.qp_solve_time_s;
+      summary.qp_solve_mean_us += solve_us;  // sums until the end of the run
+      summary.qp_solve_max_us = std::max(summary.qp_solve_max_us, solve_us);
+      summary.qp_iterations_mean += status.qp_iterations;
+      summary.qp_active_mean += status.qp_active_constraints;
+      summary.qp_iterations_max = std::max(summary.qp_iterations_max, status.qp_iterations);
+      ++summary.qp_ticks;
     }
 
     if (status.faults != 0 && summary.first_fault_s < 0.0) summary.first_fault_s = sensors->time_s;
@@ -432,6 +445,12 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   if (o.progress && tty) std::fprintf(stderr, "\n");
   for (int st = 0; st < 4; ++st) {
     if (summary.tick_count[st] > 0) summary.tick_mean_us[st] /= summary.tick_count[st];
+  }
+  if (summary.qp_ticks > 0) {
+    const double n = static_cast<double>(summary.qp_ticks);
+    summary.qp_solve_mean_us /= n;
+    summary.qp_iterations_mean /= n;
+    summary.qp_active_mean /= n;
   }
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -133,6 +133,12 @@ struct RunSummary {
   std::array<double, 4> tick_mean_us{};
   std::array<double, 4> tick_max_us{};
   std::array<long, 4> tick_count{};
+  // The QP over the ticks on the feet (TickStatus): its solve on the wall clock, its
+  // iterations and the constraints active at its answer.
+  double qp_solve_mean_us = 0.0, qp_solve_max_us = 0.0;
+  double qp_iterations_mean = 0.0, qp_active_mean = 0.0;
+  int qp_iterations_max = 0;
+  long qp_ticks = 0;
   double real_time_factor = 0.0;
   sim::PlantCost plant_cost{};  // where the plant's time went
   std::vector<TickRecord> records;

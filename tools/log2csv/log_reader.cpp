@@ -74,7 +74,10 @@ bool write_log_csv(const Log& log, const std::string& path, std::string& error) 
                "alpha,V,l_hand_fx_N,r_hand_fx_N,l_foot_fz_N,r_foot_fz_N,chair_fz_N,base_tilt_rad");
   for (int j = 0; j < nr; ++j) std::fprintf(o, ",tau_robot_%s_Nm", joint(j).c_str());
   for (int j = 0; j < nh; ++j) std::fprintf(o, ",tau_partner_%s_Nm", joint(j).c_str());
-  std::fprintf(o, ",tick,wake_latency_us,compute_us,control_us,overrun\n");
+  std::fprintf(o,
+               ",tick,wake_latency_us,compute_us,control_us,overrun,dV_sent,b_H_lin_x_N,"
+               "b_H_lin_y_N,b_H_lin_z_N,b_H_ang_x_Nm,b_H_ang_y_Nm,b_H_ang_z_Nm,qp_solve_us,"
+               "qp_iterations,qp_active\n");
   for (const firmware::LogRecord& r : log.records) {
     std::fprintf(o, "%.3f,%u,%u", r.time_s, r.state, r.faults);
     for (double v : r.com_m) std::fprintf(o, ",%.6f", v);
@@ -87,8 +90,12 @@ bool write_log_csv(const Log& log, const std::string& path, std::string& error) 
                  r.base_tilt_rad);
     for (int j = 0; j < nr; ++j) std::fprintf(o, ",%.4f", r.robot_torque_command_Nm[j]);
     for (int j = 0; j < nh; ++j) std::fprintf(o, ",%.4f", r.partner_torque_measured_Nm[j]);
-    std::fprintf(o, ",%llu,%.3f,%.3f,%.3f,%u\n", static_cast<unsigned long long>(r.tick),
-                 r.wake_latency_ns * 1e-3, r.compute_ns * 1e-3, r.control_ns * 1e-3, r.overrun);
+    std::fprintf(o, ",%llu,%.3f,%.3f,%.3f,%u,%.6g", static_cast<unsigned long long>(r.tick),
+                 r.wake_latency_ns * 1e-3, r.compute_ns * 1e-3, r.control_ns * 1e-3, r.overrun,
+                 r.dV_sent);
+    for (double v : r.partner_momentum_rate) std::fprintf(o, ",%.4f", v);
+    std::fprintf(o, ",%.3f,%u,%u\n", r.qp_solve_ns * 1e-3, r.qp_iterations,
+                 r.qp_active_constraints);
   }
   if (std::ferror(o)) {
     error = path + ": write failed";

@@ -70,6 +70,7 @@ RunReport run_firmware(const daemon::RuntimeConfig& c, LoopObserver* observer) {
 
   // Everything the loop touches is made here, before the first tick.
   auto controller = std::make_unique<Controller>(target->controller_config());
+  controller->time_solves_on(&wall);  // the wall clock: a simulated backend's stands still
   auto mailbox = std::make_unique<firmware::OperatorMailbox>();
   auto log_ring = std::make_unique<firmware::LogRing>();
   auto stats_ring = std::make_unique<firmware::StatsRing>();

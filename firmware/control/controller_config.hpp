@@ -84,7 +84,9 @@ struct BaseOrientationTask {
 // plant's rigid one does not, so the torque planned for them ends as the bar's internal force,
 // and 7 of 20 mass-error seeds stood 15-21 degrees back. These torques are not planned by the
 // QP, so they act on the plant whatever the model predicts of them (measured on the earlier,
-// unconverged bench of docs/simulation.md).
+// unconverged bench of docs/simulation.md). They do not stand in for the boards' unmodelled
+// friction: with it off in the plant the run without them ends 11.6 degrees forward, 10.3 with
+// it (docs/controller.md, "What the model does not carry: the boards").
 struct PelvisTiltFeedback {
   bool enabled = true;
   double stiffness_Nm_rad = 10.0;  // per hip and on the torso

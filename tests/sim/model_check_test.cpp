@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "pact_icub_model.hpp"
 #include "sit_to_stand_run.hpp"
@@ -93,24 +94,53 @@ TEST(ModelCheck, LeaningTheJointsOnTheirStopsAreHeldByTheirStops) {
   EXPECT_LT(held[1][kJointAccel].p99, 0.6 * free[1][kJointAccel].p99);
 }
 
+// The 10 s run's check, made once for the tests on it.
+class ModelCheckOfTheWholeRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    check_ = std::make_unique<pact::demo::ModelCheck>(seated_check(10.0));
+  }
+  static void TearDownTestSuite() { check_.reset(); }
+  static pact::demo::ModelCheckTable table(int model) {
+    return pact::demo::model_check_table(*check_, model);
+  }
+  static constexpr int kLinearRate = pact::hal::kNumWrenchSites, kJointAccel = kLinearRate + 2;
+  static constexpr int kBaseAccel = kLinearRate + 3, kPartnerHands = kLinearRate + 4;
+  static std::unique_ptr<pact::demo::ModelCheck> check_;
+};
+std::unique_ptr<pact::demo::ModelCheck> ModelCheckOfTheWholeRun::check_;
+
 // On the feet, the bar's loop between the robot's hands (ContactModel::rigid_bar_loop, the
 // check's model 5) against the controller's model on the same ticks. In the lift it predicts
 // the partner's hands nearly still, as the bar holds them (measured 3.8 -> 1.0 m/s^2 RMS), and
 // the momentum rate and the joint accelerations better (10.1 -> 8.9 N, 48 -> 40 rad/s^2); but
 // the robot's hand forces worse while the feet load (state 3: 11.6 -> 15.3 N), the squeeze the
 // plant's grips give under being the loop's instantaneous internal force.
-TEST(ModelCheck, OnTheFeetTheBarsLoopHoldsThePartnersHandsButNotTheGripsSqueeze) {
-  const pact::demo::ModelCheck check = seated_check(10.0);
-  const pact::demo::ModelCheckTable own = pact::demo::model_check_table(check, 0);
-  const pact::demo::ModelCheckTable loop = pact::demo::model_check_table(check, 5);
-  constexpr int kLinearRate = pact::hal::kNumWrenchSites, kJointAccel = kLinearRate + 2;
-  constexpr int kPartnerHands = kLinearRate + 4;
+TEST_F(ModelCheckOfTheWholeRun, OnTheFeetTheBarsLoopHoldsThePartnersHandsButNotTheGripsSqueeze) {
+  const pact::demo::ModelCheckTable own = table(0), loop = table(5);
   constexpr int kLeftHand = static_cast<int>(pact::hal::WrenchSite::kLeftHand);
   ASSERT_GT(own[3][kLinearRate].ticks, 4000) << "the lift reached and held";
   EXPECT_LT(loop[3][kPartnerHands].rms, 0.5 * own[3][kPartnerHands].rms);
   EXPECT_LT(loop[3][kLinearRate].rms, own[3][kLinearRate].rms);
   EXPECT_LT(loop[3][kJointAccel].rms, own[3][kJointAccel].rms);
   EXPECT_GT(loop[2][kLeftHand].rms, 1.2 * own[2][kLeftHand].rms);
+}
+
+// Most of what the controller's model misses of the robot's own motion is the boards: driven
+// by the torque they applied over the step (their lag and the gearbox friction, the check's
+// model 6) instead of the command, it predicts the standing robot's base angular acceleration
+// within 2.8 rad/s^2 RMS instead of 12.4 (the plant's RMS is 7.9: from the command it does
+// worse than predicting none), the momentum rate within 5.7 N instead of 10.1, and seated the
+// rate within 13.8 N, under issue 23's 5 % of the weight (16.2 N), where the command gives 17.9.
+TEST_F(ModelCheckOfTheWholeRun, TheBoardsTorqueIsWhatTheModelMissesOfTheRobotsMotion) {
+  const pact::demo::ModelCheckTable own = table(0), applied = table(6);
+  const double weight_N = pact::model::pact_icub::kTotalMass_kg * 9.81;
+  ASSERT_GT(own[3][kLinearRate].ticks, 4000) << "the lift reached and held";
+  EXPECT_GT(own[3][kBaseAccel].rms, own[3][kBaseAccel].plant_rms);
+  EXPECT_LT(applied[3][kBaseAccel].rms, 0.4 * own[3][kBaseAccel].rms);
+  EXPECT_LT(applied[3][kLinearRate].rms, 0.7 * own[3][kLinearRate].rms);
+  EXPECT_GT(own[0][kLinearRate].rms, 0.05 * weight_N);
+  EXPECT_LT(applied[0][kLinearRate].rms, 0.05 * weight_N);
 }
 
 TEST(ModelCheck, TheTableGivesEachStateReached) {

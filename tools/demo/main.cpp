@@ -41,6 +41,11 @@ void print_help() {
       "  --plant-threads N         ODE islands stepped in parallel, 1..64 (default %d)\n"
       "  --contact-stiffness K     per contact point, N/m, > 0 (default %.3g)\n"
       "  --contact-damping C       per contact point, N s/m, >= 0 (default %.3g)\n"
+      "  --torque-lag S            the boards' torque loop, first-order time constant, s, 0..0.1 "
+      "(default %.3g)\n"
+      "  --coulomb-friction T      each gearbox's Coulomb friction, N m, 0..50 (default %.3g)\n"
+      "  --viscous-friction B      each gearbox's viscous friction, N m s/rad, 0..50 (default "
+      "%.3g)\n"
       "  --delay TICKS             sensor age in ticks, 0 or 1 (default %d)\n"
       "  --noise                   sensor noise and bias (default off)\n"
       "Tables instead of one run:\n"
@@ -53,7 +58,8 @@ void print_help() {
       "  -h, --help                this text\n",
       p.solver.stepper == Stepper::kExact ? "exact" : "quick", p.solver.substeps,
       p.solver.iterations, p.solver.sor_w, p.solver.threads, p.contact.stiffness_N_m,
-      p.contact.damping_N_s_m, p.one_tick_delay ? 1 : 0);
+      p.contact.damping_N_s_m, p.boards.torque_lag_time_constant_s, p.boards.coulomb_friction_Nm,
+      p.boards.viscous_friction_Nm_s_rad, p.one_tick_delay ? 1 : 0);
 }
 
 int fail(const std::string& why) {
@@ -88,7 +94,8 @@ int main(int argc, char** argv) {
   bool unconverged = false;
   struct {
     bool stepper = false, substeps = false, iterations = false, sor = false, stiffness = false,
-         damping = false, delay = false, noise = false, threads = false;
+         damping = false, delay = false, noise = false, threads = false, lag = false,
+         coulomb = false, viscous = false;
   } set;
   PlantConfig given;
   for (int i = 1; i < argc; ++i) {
@@ -169,6 +176,21 @@ int main(int argc, char** argv) {
         return fail("--contact-damping takes N s/m, >= 0");
       given.contact.damping_N_s_m = d;
       set.damping = true;
+    } else if (a == "--torque-lag") {
+      if (!(v = value()) || !to_double(v, 0.0, 0.1, false, d))
+        return fail("--torque-lag takes s, 0..0.1");
+      given.boards.torque_lag_time_constant_s = d;
+      set.lag = true;
+    } else if (a == "--coulomb-friction") {
+      if (!(v = value()) || !to_double(v, 0.0, 50.0, false, d))
+        return fail("--coulomb-friction takes N m, 0..50");
+      given.boards.coulomb_friction_Nm = d;
+      set.coulomb = true;
+    } else if (a == "--viscous-friction") {
+      if (!(v = value()) || !to_double(v, 0.0, 50.0, false, d))
+        return fail("--viscous-friction takes N m s/rad, 0..50");
+      given.boards.viscous_friction_Nm_s_rad = d;
+      set.viscous = true;
     } else if (a == "--delay") {
       if (!(v = value()) || !to_long(v, 0, 1, n)) return fail("--delay takes 0 or 1 (ticks)");
       given.one_tick_delay = n == 1;
@@ -207,6 +229,9 @@ int main(int argc, char** argv) {
   if (set.stiffness) plant.contact.stiffness_N_m = given.contact.stiffness_N_m;
   if (set.damping) plant.contact.damping_N_s_m = given.contact.damping_N_s_m;
   if (set.delay) plant.one_tick_delay = given.one_tick_delay;
+  if (set.lag) plant.boards.torque_lag_time_constant_s = given.boards.torque_lag_time_constant_s;
+  if (set.coulomb) plant.boards.coulomb_friction_Nm = given.boards.coulomb_friction_Nm;
+  if (set.viscous) plant.boards.viscous_friction_Nm_s_rad = given.boards.viscous_friction_Nm_s_rad;
   plant.noise.enabled = set.noise;
   if (compare + robustness + study + validate > 1)
     return fail("--compare, --robustness, --plant-study and --validate are different tables");

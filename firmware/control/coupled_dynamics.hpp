@@ -91,6 +91,10 @@ class CoupledDynamics {
       if (!contacts[i].involves_partner()) QH_.template middleRows<6>(6 * i).setZero();
       if (!contacts[i].involves_robot()) QR_.template middleRows<6>(6 * i).setZero();
       fill_rows(contacts[i], 6 * i, dH, dR);
+      qr_columns_[i] = 0;
+      for (int j = 0; j < kNvR; ++j) {
+        if (!QR_.template block<6, 1>(6 * i, j).isZero(0.0)) qr_columns_[i] |= Mask{1} << j;
+      }
     }
 
     // Gamma_a = Q_a M_a^-1 Q_a^T = Z_a^T D_a^-1 Z_a with Z_a = L_a^-T Q_a^T (M_a = L^T D L).
@@ -164,19 +168,34 @@ class CoupledDynamics {
                          Eigen::Matrix<double, 6, 1>& a0_base) const noexcept {
     Eigen::Matrix<double, kNvR, kNvR> Minv = Eigen::Matrix<double, kNvR, kNvR>::Identity();
     solve_mass_matrix_in_place(*dR_, Minv);
-    // C = Q_R M_R^-1; the rows of contacts without R are zero in Q_R, so in C.
+    // C = Q_R M_R^-1, a contact's six rows at a time: a contact's rows of Q_R are nonzero only
+    // on the base and its frame's chain (Q_R's columns in qr_columns_), and those of contacts
+    // without R are zero, in Q_R and in C; the products below skip them.
     RowsBy<kNvR> C(rows(), kNvR);
-    C.noalias() = QR_ * Minv;
+    for (int i = 0; i < contacts_.count(); ++i) {
+      auto Ci = C.template middleRows<6>(6 * i);
+      Ci.setZero();
+      if (!contacts_[i].involves_robot()) continue;
+      for (Mask m = qr_columns_[i]; m != 0; m &= m - 1) {
+        const int j = lowest_bit(m);
+        // M^-1 is symmetric: its row j is its column j, contiguous.
+        Ci.noalias() += QR_.template block<6, 1>(6 * i, j) * Minv.col(j).transpose();
+      }
+    }
     G2 = -C.template rightCols<kNR>();
     solve_gamma(G2);
     H = Minv.template bottomRightCorner<kNR, kNR>();
-    H.noalias() += C.template rightCols<kNR>().transpose() * G2;
     H_base = Minv.template topRightCorner<6, kNR>();
-    H_base.noalias() += C.template leftCols<6>().transpose() * G2;
     wrenches_from_push(partner_push_, JointsR::Zero(), f_free);
-    DofsR y;
-    y.noalias() = C.transpose() * f_free;
-    y -= uR_;
+    DofsR y = -uR_;
+    for (int i = 0; i < contacts_.count(); ++i) {
+      if (!contacts_[i].involves_robot()) continue;
+      const auto Ci = C.template middleRows<6>(6 * i);
+      const auto G2i = G2.template middleRows<6>(6 * i);
+      H.noalias() += Ci.template rightCols<kNR>().transpose() * G2i;
+      H_base.noalias() += Ci.template leftCols<6>().transpose() * G2i;
+      y.noalias() += Ci.transpose() * f_free.template segment<6>(6 * i);
+    }
     a0 = y.template tail<kNR>();
     a0_base = y.template head<6>();
   }
@@ -375,6 +394,7 @@ class CoupledDynamics {
 
   using Mask = std::uint64_t;  // one bit per DoF of an agent
   static_assert(kNvH <= 64 && kNvR <= 64, "support masks hold 64 DoFs");
+  static int lowest_bit(Mask m) noexcept { return __builtin_ctzll(m); }
 
   template <typename Model, typename Q, typename Z, typename Involves>
   void half_solve(const typename Model::Data& d, const Q& Qa, Z& Za,
@@ -549,6 +569,7 @@ class CoupledDynamics {
   Eigen::Matrix<double, kNvH, Eigen::Dynamic, 0, kNvH, kMaxRows> ZH_;  // L_H^-T Q_H^T
   Eigen::Matrix<double, kNvR, Eigen::Dynamic, 0, kNvR, kMaxRows> ZR_;  // L_R^-T Q_R^T
   std::array<Mask, kMaxContacts> maskH_{}, maskR_{};  // DoFs where each contact's Z is not zero
+  std::array<Mask, kMaxContacts> qr_columns_{};       // R's DoFs where its Q_R rows are not zero
   RowsMatrix Gamma_;
   ConstraintFactor<kMaxRows> factor_;
   Eigen::Matrix<double, kNvH, 1> uH_;  // M_H^-1 h_H

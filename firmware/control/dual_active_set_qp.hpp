@@ -160,9 +160,12 @@ class DualActiveSetQp {
     return p;
   }
 
-  // Givens rotation of (a, b) to (h, 0): c, s with c a + s b = h, -s a + c b = 0.
+  // Givens rotation of (a, b) to (h, 0): c, s with c a + s b = h, -s a + c b = 0. h as
+  // sqrt(a^2 + b^2), not std::hypot, which guards against overflow at several times the cost
+  // (5 % of the standing tick, perf): the entries are J^T n with J = L^-T, far inside double's
+  // range, and a pair so small that its squares underflow is left unrotated (h = 0).
   static void givens(double a, double b, double& c, double& s, double& h) noexcept {
-    h = std::hypot(a, b);
+    h = std::sqrt(a * a + b * b);
     if (h == 0.0) {
       c = 1.0;
       s = 0.0;

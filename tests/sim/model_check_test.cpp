@@ -143,6 +143,24 @@ TEST_F(ModelCheckOfTheWholeRun, TheBoardsTorqueIsWhatTheModelMissesOfTheRobotsMo
   EXPECT_LT(applied[0][kLinearRate].rms, 0.05 * weight_N);
 }
 
+// The partner's joint torques as its boards applied them over the step (the check's model 7)
+// instead of the one-tick-old reading the controller has: its position servo's response since
+// the reading, the torque loop's lag and the friction. On the feet nothing the model predicts
+// moves by more than a tenth (the robot's hands 6.6 -> 6.5 N standing, the partner's hands 3.8
+// both ways): this bench's partner boards, explicit over a step, give the model nothing that a
+// model of their impedance could take.
+TEST_F(ModelCheckOfTheWholeRun, ThePartnersTorqueReadingIsAsGoodAsWhatItsBoardsApplied) {
+  const pact::demo::ModelCheckTable own = table(0), partner = table(7);
+  for (int state : {2, 3}) {
+    for (int site :
+         {static_cast<int>(pact::hal::WrenchSite::kLeftHand),
+          static_cast<int>(pact::hal::WrenchSite::kRightHand), kLinearRate, kPartnerHands}) {
+      EXPECT_NEAR(partner[state][site].rms, own[state][site].rms, 0.1 * own[state][site].rms)
+          << "state " << state + 1 << ", quantity " << site;
+    }
+  }
+}
+
 TEST(ModelCheck, TheTableGivesEachStateReached) {
   pact::demo::ModelCheck check;
   pact::demo::ModelCheckTick a, b;

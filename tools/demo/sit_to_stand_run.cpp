@@ -229,7 +229,8 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   const int kPartnerHands[2] = {static_cast<int>(Model::FrameId::l_hand_contact),
                                 static_cast<int>(Model::FrameId::r_hand_contact)};
   std::array<std::array<Eigen::Vector3d, 2>, 2> partner_hand_m{};
-  std::array<double, 32> robot_dq_before{};  // the robot's joint rates at the step's start
+  // Each agent's joint rates at the step's start (robot, partner), for the boards' friction.
+  std::array<std::array<double, 32>, 2> dq_before{};
 
   RunSummary summary;
   summary.hand_pull_threshold_N = cc.sit_to_stand.hand_pull_threshold_N;
@@ -279,8 +280,10 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
       check.joints = std::min(kN, kModelCheckMaxJoints);
       for (int j = 0; j < check.joints; ++j)
         check.plant.joint_accel_rad_s2[j] = plant.joint_velocity_rad_s(sim::Agent::kRobot, j);
-      for (int j = 0; j < kN; ++j)
-        robot_dq_before[j] = plant.joint_velocity_rad_s(sim::Agent::kRobot, j);
+      for (int j = 0; j < kN; ++j) {
+        dq_before[0][j] = plant.joint_velocity_rad_s(sim::Agent::kRobot, j);
+        dq_before[1][j] = plant.joint_velocity_rad_s(sim::Agent::kPartner, j);
+      }
       check.plant.base_angular_accel_rad_s2 =
           plant.base_velocity(sim::Agent::kRobot).tail<3>();  // a velocity until the step's end
       for (int hand = 0; hand < 2; ++hand) {
@@ -439,20 +442,27 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         check.model[5] =
             alternatives->predict(*controller, with_loop, sensors->robot, sensors->partner,
                                   status.torque_command_Nm, pc.period_s);
-        // What the boards put on the links over the step: the torque loop's output and the
-        // gearbox's friction at the step's start (JointBoard), which the controller's model
-        // takes to be the command.
-        std::array<double, 32> applied{};
+        // What an agent's boards put on its links over the step: the torque loop's output and
+        // the gearbox's friction at the step's start (JointBoard). The controller's model takes
+        // the robot's to be its command and the partner's to be its one-tick-old reading.
         const sim::BoardConfig& b = pc.boards;
-        for (int j = 0; j < kN; ++j) {
-          const double dq = robot_dq_before[j];
+        auto applied_Nm = [&](sim::Agent a, int j) {
+          const double dq = dq_before[a == sim::Agent::kRobot ? 0 : 1][j];
           const double coulomb =
               b.coulomb_velocity_rad_s > 0.0 ? std::tanh(dq / b.coulomb_velocity_rad_s) : 0.0;
-          applied[j] = plant.applied_torque_Nm(sim::Agent::kRobot, j) -
-                       b.viscous_friction_Nm_s_rad * dq - b.coulomb_friction_Nm * coulomb;
-        }
+          return plant.applied_torque_Nm(a, j) - b.viscous_friction_Nm_s_rad * dq -
+                 b.coulomb_friction_Nm * coulomb;
+        };
+        std::array<double, 32> applied{};
+        for (int j = 0; j < kN; ++j) applied[j] = applied_Nm(sim::Agent::kRobot, j);
         check.model[6] = alternatives->predict(*controller, cc.contact_model, sensors->robot,
                                                sensors->partner, applied, pc.period_s);
+        auto partner_applied = std::make_unique<hal::AgentSensors<kN>>(sensors->partner);
+        for (int j = 0; j < kN; ++j)
+          partner_applied->joints[j].torque_Nm = applied_Nm(sim::Agent::kPartner, j);
+        check.model[7] =
+            alternatives->predict(*controller, cc.contact_model, sensors->robot, *partner_applied,
+                                  status.torque_command_Nm, pc.period_s);
       }
       check.plant.momentum_rate =
           (plant.centroidal_momentum(sim::Agent::kRobot) - momentum_before) / pc.period_s;

@@ -413,6 +413,8 @@ TEST(ControllerTickQp, TheStatusCarriesThePartnersShareAndTheQpsSolve) {
   Commands cmd;
   TickStatus status;
   Sensors next = seated_frame(0.001);
+  for (int j = 0; j < Model::kNumJoints; ++j)
+    next.partner.joints[j].torque_Nm = 0.5 * static_cast<double>(j % 3 - 1);  // the partner acts
   controller->tick(next, cmd, status);
   ASSERT_EQ(status.faults, 0u);
   EXPECT_EQ(status.qp_solve_time_s, 0.0) << "seated: no QP";
@@ -422,7 +424,11 @@ TEST(ControllerTickQp, TheStatusCarriesThePartnersShareAndTheQpsSolve) {
     Eigen::Matrix<double, 6, Model::kNumJoints> A;
     Eigen::Matrix<double, 6, 1> b_H, c;
     controller->coupled().robot_momentum_task(tau_H, A, b_H, c);
-    for (int k = 0; k < 6; ++k) EXPECT_EQ(status.partner_momentum_rate[k], b_H(k)) << k;
+    EXPECT_GT(b_H.norm(), 1e-3) << "the partner's torques move the robot";
+    // Near, not equal: two call sites of the same arithmetic may fuse multiply-adds
+    // differently (aarch64).
+    for (int k = 0; k < 6; ++k)
+      EXPECT_NEAR(status.partner_momentum_rate[k], b_H(k), 1e-9 * (1.0 + std::abs(b_H(k)))) << k;
   };
   expect_partner_share(next);
   int on_feet = 0;

@@ -165,7 +165,7 @@ class CoupledDynamics {
   // columns (M_R^-1 Q_R^T G2 would be four more, on the 23 columns of G2).
   void robot_torque_maps(RowsBy<kNR>& G2, RowsVector& f_free, Eigen::Matrix<double, kNR, kNR>& H,
                          JointsR& a0, Eigen::Matrix<double, 6, kNR>& H_base,
-                         Eigen::Matrix<double, 6, 1>& a0_base) const noexcept {
+                         Eigen::Matrix<double, 6, 1>& a0_base) noexcept {
     Eigen::Matrix<double, kNvR, kNvR> Minv = Eigen::Matrix<double, kNvR, kNvR>::Identity();
     solve_mass_matrix_in_place(*dR_, Minv);
     // C = Q_R M_R^-1, a contact's six rows at a time: a contact's rows of Q_R are nonzero only
@@ -186,7 +186,11 @@ class CoupledDynamics {
     solve_gamma(G2);
     H = Minv.template bottomRightCorner<kNR, kNR>();
     H_base = Minv.template topRightCorner<6, kNR>();
-    wrenches_from_push(partner_push_, JointsR::Zero(), f_free);
+    // f_free = -Gamma^-1 push + G3; the push's part alone moves R by C^T (-Gamma^-1 push).
+    RowsVector pushed = -partner_push_;
+    solve_gamma(pushed);
+    f_free = pushed + G3_;
+    pushed_dnu_.setZero();
     DofsR y = -uR_;
     for (int i = 0; i < contacts_.count(); ++i) {
       if (!contacts_[i].involves_robot()) continue;
@@ -195,9 +199,28 @@ class CoupledDynamics {
       H.noalias() += Ci.template rightCols<kNR>().transpose() * G2i;
       H_base.noalias() += Ci.template leftCols<6>().transpose() * G2i;
       y.noalias() += Ci.transpose() * f_free.template segment<6>(6 * i);
+      pushed_dnu_.noalias() += Ci.transpose() * pushed.template segment<6>(6 * i);
     }
     a0 = y.template tail<kNR>();
     a0_base = y.template head<6>();
+  }
+
+  // The centroidal momentum task of robot_momentum_task (the same A, b_H, c) from the maps of
+  // the last robot_torque_maps, whose M_R^-1 and Gamma^-1 it reuses: the momentum's rate is
+  // J_cmm dnu + dJ_cmm nu with dnu = [H_base; H] tau_R + [a0_base; a0], and b_H is the part of
+  // it that the partner's push makes, J_cmm C^T (-Gamma^-1 push).
+  void momentum_task_from_maps(const Eigen::Matrix<double, kNR, kNR>& H, const JointsR& a0,
+                               const Eigen::Matrix<double, 6, kNR>& H_base,
+                               const Eigen::Matrix<double, 6, 1>& a0_base,
+                               Eigen::Matrix<double, 6, kNR>& A, Eigen::Matrix<double, 6, 1>& b_H,
+                               Eigen::Matrix<double, 6, 1>& c) const noexcept {
+    const auto& J = dR_->centroidal_matrix;
+    A.noalias() = J.template leftCols<6>() * H_base;
+    A.noalias() += J.template rightCols<kNR>() * H;
+    b_H.noalias() = J * pushed_dnu_;
+    c = dR_->centroidal_bias - b_H;
+    c.noalias() += J.template leftCols<6>() * a0_base;
+    c.noalias() += J.template rightCols<kNR>() * a0;
   }
 
   // R's accelerations for tau_R at the partner torques of set_partner_torques: dnu =
@@ -575,8 +598,9 @@ class CoupledDynamics {
   Eigen::Matrix<double, kNvH, 1> uH_;  // M_H^-1 h_H
   DofsR uR_;                           // M_R^-1 (h_R - known force)
   RowsVector G3_;
-  RowsVector partner_push_;  // partner_push of set_partner_torques
-  RowsVector anchor_;        // E a of the compliant contacts (add_compliance), zero elsewhere
+  RowsVector partner_push_;           // partner_push of set_partner_torques
+  DofsR pushed_dnu_ = DofsR::Zero();  // R's acceleration from that push (robot_torque_maps)
+  RowsVector anchor_;  // E a of the compliant contacts (add_compliance), zero elsewhere
   int dropped_pivots_ = 0;
 };
 

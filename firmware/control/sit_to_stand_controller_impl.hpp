@@ -127,7 +127,13 @@ inline void SitToStandController<ModelH, ModelR>::control(const Sensors& s, doub
   Eigen::Matrix<double, 6, kNR> A;
   Vector6 b_H, c;
   coupled_.set_partner_torques(tau_H);
-  coupled_.robot_momentum_task(A, b_H, c);
+  if (robot_contacts_ == RobotContacts::kFeet) {
+    // The QP's torque maps, and the momentum task from them (one M^-1 and Gamma^-1 for both).
+    coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_, qp_base_H_, qp_base_a0_);
+    coupled_.momentum_task_from_maps(qp_H_, qp_a0_, qp_base_H_, qp_base_a0_, A, b_H, c);
+  } else {
+    coupled_.robot_momentum_task(A, b_H, c);
+  }
   b_H_ = b_H;
   const bool was_standing = standing_;
   standing_ = standing_after_lift(s.time_s);
@@ -244,7 +250,7 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
   q.noalias() = D.transpose() * terms_.bracket;
   q -= w_posture.cwiseProduct(tau_0);
 
-  coupled_.robot_torque_maps(qp_G2_, qp_f_free_, qp_H_, qp_a0_, qp_base_H_, qp_base_a0_);
+  // qp_G2_ ... qp_base_a0_ are this tick's torque maps (control() made them with the task).
   const PelvisError pelvis = standing_ ? pelvis_error(s.time_s) : PelvisError{};
   if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(pelvis, P, q);
   if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, posture, P, q);

@@ -184,7 +184,8 @@ TEST_F(CoupledDynamicsTest, WrenchesEqualTheKktMultiplierAndKeepTheConstraints) 
 }
 
 // What the QP on the feet is built from: the contact wrenches and R's joint and base accelerations
-// as affine functions of R's torques, against the dense KKT solve.
+// as affine functions of R's torques, against the dense KKT solve; and the momentum task formed
+// from them, against the one formed on its own.
 TEST_F(CoupledDynamicsTest, RobotTorqueMapsMatchTheKktSolve) {
   for (int n = 0; n < 21; ++n) {
     randomize(H_);
@@ -211,6 +212,15 @@ TEST_F(CoupledDynamicsTest, RobotTorqueMapsMatchTheKktSolve) {
     const Eigen::Matrix<double, 6, 1> dnu_base = Hbase * tau_R + a0_base;
     const Eigen::Matrix<double, 6, 1> dnu_base_ref = ref.dV.segment<6>(kNv);
     EXPECT_LT((dnu_base - dnu_base_ref).norm(), 1e-9 * (1.0 + dnu_base_ref.norm()));
+    // The momentum task from these maps is the one robot_momentum_task forms on its own.
+    Eigen::Matrix<double, 6, kN> A, A_ref;
+    Eigen::Matrix<double, 6, 1> b_H, c, b_H_ref, c_ref;
+    coupled_.momentum_task_from_maps(Hmap, a0, Hbase, a0_base, A, b_H, c);
+    coupled_.robot_momentum_task(A_ref, b_H_ref, c_ref);
+    EXPECT_LT((A - A_ref).norm(), 1e-9 * (1.0 + A_ref.norm()));
+    EXPECT_LT((b_H - b_H_ref).norm(), 1e-9 * (1.0 + b_H_ref.norm()));
+    EXPECT_GT(b_H_ref.norm(), 1e-3) << "the partner's torques push R: b_H is tested";
+    EXPECT_LT((c - c_ref).norm(), 1e-9 * (1.0 + c_ref.norm()));
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <utility>
 
 #include "control/contact_set.hpp"
@@ -69,6 +70,25 @@ void read_contacts(const ContactSet& set, const hal::AgentSensors<kJoints>& robo
         R * Eigen::Vector3d(w.wrench[3], w.wrench[4], w.wrench[5]);
     r.age_s[i] = 1e-6 * static_cast<double>(w.age_us);
   }
+}
+
+// The model's force on the robot at each wrench site (world axes): the sum of the forces of the
+// first `count` contacts of `set` at the site's frame, each with its sign there (robot_sides).
+// `wrenches` holds six values per contact in the set's order, as f* does.
+template <typename ModelR>
+std::array<Eigen::Vector3d, hal::kNumWrenchSites> forces_at_sites(const ContactSet& set, int count,
+                                                                  const double* wrenches) noexcept {
+  std::array<Eigen::Vector3d, hal::kNumWrenchSites> force;
+  for (Eigen::Vector3d& f : force) f.setZero();
+  for (int i = 0; i < count && i < set.count(); ++i) {
+    std::array<RobotSide, 2> sides;
+    const int n = robot_sides(set[i], sides);
+    for (int k = 0; k < n; ++k) {
+      const int site = wrench_site_of<ModelR>(sides[k].frame);
+      if (site >= 0) force[site] += sides[k].sign * Eigen::Vector3d::Map(wrenches + 6 * i);
+    }
+  }
+  return force;
 }
 
 // The bar's share of the partner's hand forces, as a known generalized force on the partner.

@@ -66,14 +66,7 @@ class ModelAlternatives {
 
     ModelPrediction p;
     p.momentum_rate = A * tau_R + b_H + c_rest;
-    for (int i = 0; i < set.count(); ++i) {
-      std::array<firmware::RobotSide, 2> sides;
-      const int n = firmware::robot_sides(set[i], sides);
-      for (int k = 0; k < n; ++k) {
-        const int site = firmware::wrench_site_of<ModelR>(sides[k].frame);
-        if (site >= 0) p.force_N[site] += sides[k].sign * f.template segment<3>(6 * i);
-      }
-    }
+    p.force_N = firmware::forces_at_sites<ModelR>(set, set.count(), f.data());
     typename Coupled::DofsR dnu;
     coupled_->robot_accelerations(tau_R, dnu);
     p.base_angular_accel_rad_s2 = dnu.template segment<3>(3);

@@ -231,6 +231,8 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
   std::array<std::array<Eigen::Vector3d, 2>, 2> partner_hand_m{};
   // Each agent's joint rates at the step's start (robot, partner), for the boards' friction.
   std::array<std::array<double, 32>, 2> dq_before{};
+  // The partner's sensors with its boards' applied torques, for the check's eighth model.
+  auto partner_applied = std::make_unique<hal::AgentSensors<kN>>();
 
   RunSummary summary;
   summary.hand_pull_threshold_N = cc.sit_to_stand.hand_pull_threshold_N;
@@ -256,25 +258,16 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - tick_start)
             .count();
     backend.write_robot(robot_cmd);
+    // The controller's model's force at each wrench site, from the status's f*.
+    const std::array<Eigen::Vector3d, hal::kNumWrenchSites> model_force_N =
+        firmware::forces_at_sites<Model>(controller->contacts(), status.contact_count,
+                                         status.contact_wrenches.data());
     ModelCheckTick check{};
     Eigen::Matrix<double, 6, 1> momentum_before = Eigen::Matrix<double, 6, 1>::Zero();
     if (o.model_check != nullptr) {
       check.time_s = sensors->time_s;
       check.state = status.faults == 0 ? static_cast<int>(status.state) : 0;  // 0: safe state
-      const firmware::ContactSet& cs = controller->contacts();
-      const auto& sites = scene.robot.sites.wrench_frame;
-      for (int i = 0; i < cs.count() && i < status.contact_count; ++i) {
-        std::array<firmware::RobotSide, 2> sides;
-        const int n = firmware::robot_sides(cs[i], sides);
-        for (int side = 0; side < n; ++side) {
-          for (int site = 0; site < hal::kNumWrenchSites; ++site) {
-            if (sites[site] != sides[side].frame) continue;
-            for (int k = 0; k < 3; ++k)
-              check.model[0].force_N[site](k) +=
-                  sides[side].sign * status.contact_wrenches[6 * i + k];
-          }
-        }
-      }
+      check.model[0].force_N = model_force_N;
       for (int k = 0; k < 6; ++k) check.model[0].momentum_rate(k) = status.chi_rate_model[k];
       momentum_before = plant.centroidal_momentum(sim::Agent::kRobot);
       check.joints = std::min(kN, kModelCheckMaxJoints);
@@ -349,18 +342,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
                              Eigen::Vector3d(f[0], f[1], f[2]))
                                 .z();
     }
-    // The model's force on each hand: the sum over the contacts at its frame (robot_sides).
-    const firmware::ContactSet& contacts = controller->contacts();
-    for (int i = 0; i < contacts.count() && i < status.contact_count; ++i) {
-      std::array<firmware::RobotSide, 2> sides;
-      const int n = firmware::robot_sides(contacts[i], sides);
-      for (int side = 0; side < n; ++side) {
-        for (int s = 0; s < 2; ++s) {
-          if (sides[side].frame == frames[site_hands[s]])
-            t.hand_force_x_model_N[s] += sides[side].sign * status.contact_wrenches[6 * i];
-        }
-      }
-    }
+    for (int s = 0; s < 2; ++s) t.hand_force_x_model_N[s] = model_force_N[site_hands[s]].x();
     const sim::ContactSummary c = plant.contacts(sim::Agent::kRobot);
     t.soles_only = c.ground_contacts > 0 && c.ground_contacts == c.ground_contacts_feet &&
                    c.chair_contacts == c.chair_contacts_feet;
@@ -457,7 +439,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         for (int j = 0; j < kN; ++j) applied[j] = applied_Nm(sim::Agent::kRobot, j);
         check.model[6] = alternatives->predict(*controller, cc.contact_model, sensors->robot,
                                                sensors->partner, applied, pc.period_s);
-        auto partner_applied = std::make_unique<hal::AgentSensors<kN>>(sensors->partner);
+        *partner_applied = sensors->partner;
         for (int j = 0; j < kN; ++j)
           partner_applied->joints[j].torque_Nm = applied_Nm(sim::Agent::kPartner, j);
         check.model[7] =

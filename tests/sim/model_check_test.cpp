@@ -110,6 +110,26 @@ class ModelCheckOfTheWholeRun : public ::testing::Test {
 };
 std::unique_ptr<pact::demo::ModelCheck> ModelCheckOfTheWholeRun::check_;
 
+// On the feet the partner's hands carrying the bar's share of their load too (the check's
+// model 8, from both agents' hand readings as seated), against the controller's model there
+// (the hand pairs alone) on the same ticks: the robot's hand forces while the feet load
+// 11.6 -> 3.5 N RMS and standing 6.6 -> 1.9 N, inside issue 23's 5 N, and the partner's hands
+// standing 3.8 -> 1.2 m/s^2. Closed loop it is not the controller's: docs/controller.md, "The
+// bar's share on the feet".
+TEST_F(ModelCheckOfTheWholeRun, OnTheFeetTheBarsSharePredictsTheHands) {
+  const pact::demo::ModelCheckTable own = table(0), share = table(8);
+  ASSERT_GT(own[3][kLinearRate].ticks, 4000) << "the lift reached and held";
+  for (int state : {2, 3}) {
+    for (int site : {static_cast<int>(pact::hal::WrenchSite::kLeftHand),
+                     static_cast<int>(pact::hal::WrenchSite::kRightHand)}) {
+      EXPECT_LT(share[state][site].rms, 5.0) << "state " << state + 1 << ", hand " << site;
+      EXPECT_LT(share[state][site].rms, 0.5 * own[state][site].rms)
+          << "state " << state + 1 << ", hand " << site;
+    }
+  }
+  EXPECT_LT(share[3][kPartnerHands].rms, 0.5 * own[3][kPartnerHands].rms);
+}
+
 // On the feet, the bar's loop between the robot's hands (ContactModel::rigid_bar_loop, the
 // check's model 5) against the controller's model on the same ticks. In the lift it predicts
 // the partner's hands nearly still, as the bar holds them (measured 3.8 -> 1.0 m/s^2 RMS), and

@@ -15,6 +15,11 @@
 
 namespace pact::demo {
 
+// Whether the partner's hands carry the bar's share of their load (bar_share_on_partner):
+// where the controller's model does (seated, from the sensors), never (the hand pairs alone),
+// or on the feet too.
+enum class BarShare { kAsTheController, kNone, kAlways };
+
 template <typename ModelH, typename ModelR>
 class ModelAlternatives {
  public:
@@ -24,15 +29,15 @@ class ModelAlternatives {
   // The scene's contacts in the controller's current state (Controller::scene_contacts),
   // with the compliances and the seated feet of m.
   // With robot_stops, the robot's joints on their stops are held as it says (end_stops.hpp),
-  // on the mass matrix made again from the controller's Data. Without bar_share_from_readings,
-  // the partner's hands take minus the robot's (the pairs alone).
+  // on the mass matrix made again from the controller's Data. bar_share says where the
+  // partner's hands carry the bar's share (BarShare::kNone: they take minus the robot's).
   template <typename Controller>
   ModelPrediction predict(const Controller& c, const firmware::ContactModel& m,
                           const hal::AgentSensors<kNR>& robot,
                           const hal::AgentSensors<kNH>& partner,
                           const std::array<double, 32>& torque_sent_Nm, double period_s,
                           const firmware::EndStopModel* robot_stops = nullptr,
-                          bool bar_share_from_readings = true) {
+                          BarShare bar_share = BarShare::kAsTheController) {
     const typename ModelR::Data* dR = &c.robot_data();
     const typename ModelH::Data* dH = &c.partner_data();
     if (robot_stops != nullptr) {
@@ -48,11 +53,12 @@ class ModelAlternatives {
     firmware::read_contacts<ModelR>(set, robot, *dR, period_s, readings);
     // As the controller: from the sensors, the bar's share of the partner's hand forces too.
     const bool read = c.contact_model_now(m).from_sensors;  // on the feet, as m.on_feet()
-    const bool share = read && bar_share_from_readings;
-    Eigen::Matrix<double, ModelH::kNumDofs, 1> bar_share;
-    if (share) bar_share = firmware::bar_share_on_partner<ModelH>(set, partner, *dH, readings);
+    const bool share =
+        bar_share == BarShare::kAlways || (bar_share == BarShare::kAsTheController && read);
+    Eigen::Matrix<double, ModelH::kNumDofs, 1> share_force;
+    if (share) share_force = firmware::bar_share_on_partner<ModelH>(set, partner, *dH, readings);
     coupled_->update(set, *dH, *dR, nullptr, read ? &readings : nullptr,
-                     share ? &bar_share : nullptr);
+                     share ? &share_force : nullptr);
     Eigen::Matrix<double, kNH, 1> tau_H;
     for (int j = 0; j < kNH; ++j) tau_H(j) = partner.joints[j].torque_Nm;
     Eigen::Matrix<double, kNR, 1> tau_R;

@@ -34,7 +34,7 @@ struct ModelPrediction {
 
 // The models the check compares: the controller's own, as its tick used it, and the scene's
 // contacts modelled other ways on the same tick (model_alternatives.hpp).
-inline constexpr int kModelCheckModels = 8;
+inline constexpr int kModelCheckModels = 9;
 inline constexpr std::array<const char*, kModelCheckModels> kModelCheckModelNames = {
     "the controller's model (seated: compliant grips, the bar's share of the partner's hands; "
     "on the feet the design note's; rigid soles and thighs, the feet too when seated)",
@@ -49,7 +49,9 @@ inline constexpr std::array<const char*, kModelCheckModels> kModelCheckModelName
     "and the gearbox friction, the plant's values) instead of the command",
     "the controller's model with the partner's joint torques those its boards applied over the "
     "step (their servo's response since the reading, the lag and the friction) instead of the "
-    "one-tick-old reading"};
+    "one-tick-old reading",
+    "the controller's model with the bar's share of the partner's hand forces on the feet too "
+    "(from both agents' hand readings)"};
 
 struct ModelCheckTick {
   double time_s = 0.0;

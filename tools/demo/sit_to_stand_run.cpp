@@ -420,7 +420,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
                                   status.torque_command_Nm, pc.period_s, &robot_stops_held);
         check.model[4] =
             alternatives->predict(*controller, cc.contact_model, sensors->robot, sensors->partner,
-                                  status.torque_command_Nm, pc.period_s, nullptr, false);
+                                  status.torque_command_Nm, pc.period_s, nullptr, BarShare::kNone);
         check.model[5] =
             alternatives->predict(*controller, with_loop, sensors->robot, sensors->partner,
                                   status.torque_command_Nm, pc.period_s);
@@ -445,6 +445,9 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
         check.model[7] =
             alternatives->predict(*controller, cc.contact_model, sensors->robot, *partner_applied,
                                   status.torque_command_Nm, pc.period_s);
+        check.model[8] = alternatives->predict(*controller, cc.contact_model, sensors->robot,
+                                               sensors->partner, status.torque_command_Nm,
+                                               pc.period_s, nullptr, BarShare::kAlways);
       }
       check.plant.momentum_rate =
           (plant.centroidal_momentum(sim::Agent::kRobot) - momentum_before) / pc.period_s;

@@ -63,50 +63,47 @@ struct QpSettings {
 
 // A task on the base's orientation, a term of the QP on the feet: the pelvis's roll and pitch
 // accelerations toward -stiffness * angle - damping * rate (angles of the base's z axis from
-// the world's). The posture alone does not bring the pelvis up: in the closed chain of feet,
-// arms and bar its joint-space torques cancel (docs/simulation.md).
+// the world's, against the pelvis's reference). The posture alone does not bring the pelvis
+// up: in the closed chain of feet, arms and bar its joint-space torques cancel.
+//
+// The stiffness is set by what the model misses of the standing robot at rest: its pelvis
+// settles where k times its angle equals the acceleration the task plans and the plant does
+// not do. Measured at k = 5 1/s^2 with nothing else on the pelvis (`tools/pact validate`,
+// standing still): the pelvis 9 degrees forward, the QP planning 1.3 rad/s^2 of pitch back, the
+// plant still. Part is the on-feet model's missing bar's share, the rest the boards' torque
+// loop and friction (docs/controller.md, "The bar's share on the feet, and the pelvis's
+// tilt"). k = 200 1/s^2
+// puts that equilibrium, 1.3 / k, at 6.5 mrad (0.37 degrees), inside the stand's 3 degree
+// bound. The damping is critical, 2 sqrt(k): a 2.3 Hz loop, far below the 1 kHz tick and the
+// boards' 2 ms torque lag.
 struct BaseOrientationTask {
   bool enabled = true;
-  double weight = 3.0;          // per (rad/s^2)^2, against the momentum rows' N^2 and (N m)^2
-  double stiffness_1_s2 = 5.0;  // slow, overdamped: it corrects a lean over seconds
-  double damping_1_s = 15.0;
-};
-
-// A joint-torque feedback on the pelvis's tilt once standing, added to the QP's answer, whose
-// sole, torque and range limits hold for the sum. Pitch: each hip pitch gets stiffness * u and
-// the torso pitch -stiffness * u, u = -(pitch error + damping * its rate), the error from the
-// pelvis's reference (upright, reached from the tilt at the start along the tasks' ramp; the
-// base-orientation task's reference too), both turning the pelvis
-// against the chest; roll likewise on the hip and torso roll joints (with pitch alone mass-error
-// seeds 5 and 7 with noise stood 13 degrees rolled); and the torso's yaw joint
-// a PD toward zero. The base-orientation and posture tasks alone leave the pelvis where it is:
-// the accelerations they ask for are met in the coupled model, whose bar gives way where the
-// plant's rigid one does not, so the torque planned for them ends as the bar's internal force,
-// and 7 of 20 mass-error seeds stood 15-21 degrees back. These torques are not planned by the
-// QP, so they act on the plant whatever the model predicts of them (measured on the earlier,
-// unconverged bench of docs/simulation.md). They do not stand in for the boards' unmodelled
-// friction: with it off in the plant the run without them ends 11.6 degrees forward, 10.3 with
-// it (docs/controller.md, "What the model does not carry: the boards").
-struct PelvisTiltFeedback {
-  bool enabled = true;
-  double stiffness_Nm_rad = 10.0;  // per hip and on the torso
-  double damping_s = 0.5;          // without it seeds 6 and 7 fell in the first standing second
-  // The torso's yaw: without it seeds 16 and 17 twisted onto its stop (0.87 rad) and fell.
-  double yaw_stiffness_Nm_rad = 10.0;
+  double weight = 3.0;            // per (rad/s^2)^2, against the momentum rows' N^2 and (N m)^2
+  double stiffness_1_s2 = 200.0;  // the equilibrium 1.3 / k: 0.37 degrees
+  double damping_1_s = 28.2843;   // 2 sqrt(stiffness): critical
 };
 
 // A joint-space posture task on the torso and legs, a term of the QP on the feet once standing:
-// each joint's acceleration toward stiffness * (posture - q) - damping * dq, the residual of
-// joint j weighted by its own inertia M_jj squared (torque units, so that an ankle's 1e-3 kg m^2
-// does not swamp the hip's). The postural torque alone, pulled toward tau_0 in torque space,
-// does not move these joints: in the closed chain of feet, arms and bar its torques end as
-// internal forces, and the robot stood twisted 16-32 degrees at torso and hips, its chest on
-// the torso's back stop (on the earlier bench of docs/simulation.md).
+// each joint's acceleration toward k_j (posture - q) - d_j dq, the residual of joint j weighted
+// by its own inertia M_jj squared, so that the task is in torque units: M_jj k_j is the joint's
+// stiffness in N m/rad. The postural torque alone, pulled toward tau_0 in torque space, does
+// not move these joints: in the closed chain of feet, arms and bar its torques end as internal
+// forces.
+//
+// k_j = stiffness_1_s2 (a correction over about a second), raised to min_stiffness_Nm_rad /
+// M_jj where M_jj k_j would be under that floor. The floor is set by the boards' gearbox
+// friction, which the model does not carry: near rest a board takes up to its Coulomb torque
+// (0.3 N m on this bench's boards) out of what it is commanded, and a posture torque below
+// that moves nothing. At the stand's bound (3 degrees, 0.05 rad) the task's torque is to be
+// twice that: 2 x 0.3 / 0.05 = 12 N m/rad. At k = 10 1/s^2 alone the torso's yaw (M_jj
+// 0.11 kg m^2) has 1.1 N m/rad, the hips' yaw (0.006) 0.06 and the ankles (0.002-0.003)
+// 0.02-0.03: three mass-error seeds twisted and fell after 33-36 s standing (docs/controller.md,
+// "Standing tasks"). The damping is critical for each joint's own inertia, 2 sqrt(k_j).
 struct StandingPostureTask {
   bool enabled = true;
-  double weight = 1.0;           // per (N m)^2, as the momentum rows' N^2 and (N m)^2
-  double stiffness_1_s2 = 10.0;  // a correction over about a second
-  double damping_1_s = 6.3246;   // 2 sqrt(stiffness): critical
+  double weight = 1.0;                 // per (N m)^2, as the momentum rows' N^2 and (N m)^2
+  double stiffness_1_s2 = 10.0;        // k_j where M_jj k_j is above the floor
+  double min_stiffness_Nm_rad = 12.0;  // M_jj k_j at least this: twice the boards' friction
 };
 
 // How the robot's contacts give over a tick (ContactCompliance). The grips are compliant: a
@@ -245,17 +242,14 @@ struct ControllerConfig {
   double safe_damping_Nm_s_rad = 1.0;  // joint damping in the safe state
   SensorLimits sensor_limits{};
   ContactModel contact_model{};
-  // The standing tasks: these four act only in the final state once its CoM move has ended.
-  // On by default, as a set (off: `--no-standing-tasks`): with them the robustness table's
-  // runs stand in 10 of 11, without them in none, but the one with the plant's solver at 100
-  // iterations falls, where without them it holds (docs/simulation.md).
+  // The standing tasks: these three act only in the final state once its CoM move has ended.
+  // On by default, as a set (off: `--no-standing-tasks`, a case of the robustness table).
   MomentumObserverConfig momentum_observer{};
   BaseOrientationTask base_orientation{};
-  PelvisTiltFeedback pelvis_tilt_feedback{};
   StandingPostureTask standing_posture{};
-  // The pelvis and posture tasks' weights and the tilt feedback's torques rise linearly over
-  // this long once standing (0: at once). Before the feedback, 0.5, 1 and 2 s each stood 6 of
-  // the 11 runs, at once 5 (on the earlier bench of docs/simulation.md).
+  // The pelvis and posture tasks' weights rise linearly over this long once standing (0: at
+  // once): switched on in one tick they are a step in the QP's objective while the pelvis still
+  // leans 15-25 degrees.
   double standing_tasks_ramp_s = 1.0;
   // Once standing, the arms' postural weight in the QP times this (1: as the other joints).
   // At 1 the QP held 17-20 N m on each shoulder roll, squeezing the bar: in the coupled model

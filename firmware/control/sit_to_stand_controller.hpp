@@ -111,7 +111,7 @@ class SitToStandController {
   Eigen::Vector2d base_tilt_rad() const noexcept;
 
   // The pelvis's roll and pitch against pelvis_reference_ at t_s, and their rates against the
-  // reference's: what the base-orientation task and the tilt feedback both act on.
+  // reference's: what the base-orientation task acts on.
   struct PelvisError {
     Eigen::Vector2d angle_rad, rate_rad_s;
   };
@@ -126,10 +126,6 @@ class SitToStandController {
   // posture's PD, each as |M_jj (h_j^T tau + a0_j - target_j)|^2 w: see StandingPostureTask.
   void add_standing_posture_task(const Sensors& s, const JointsR& posture,
                                  Eigen::Matrix<double, kNR, kNR>& P, JointsR& q) const noexcept;
-
-  // The torques of PelvisTiltFeedback, added to offset (the hips' pitch and roll joints and the
-  // torso's three).
-  void pelvis_tilt_torque(const Sensors& s, const PelvisError& e, JointsR& offset) const noexcept;
 
   // Standing: the final state, once its CoM move has ended.
   double standing_start_s() const noexcept;

@@ -254,17 +254,11 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
   const PelvisError pelvis = standing_ ? pelvis_error(s.time_s) : PelvisError{};
   if (standing_ && config_.base_orientation.enabled) add_base_orientation_task(pelvis, P, q);
   if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, posture, P, q);
-  // The QP plans tau without the offset (its costs are as they were) and its limits bind the
-  // sum tau + offset: the wrenches' and joint accelerations' free terms take the offset's.
-  JointsR offset = JointsR::Zero();
-  if (standing_ && config_.pelvis_tilt_feedback.enabled) pelvis_tilt_torque(s, pelvis, offset);
-  qp_f_free_.noalias() += qp_G2_ * offset;
-  qp_a0_.noalias() += qp_H_ * offset;
   qp_.clear();
   add_sole_limits();
   for (int j = 0; j < kNR; ++j) {
-    qp_.add(JointsR::Unit(j), -torque_limit_(j) - offset(j), kQpKeyTorque + 2 * j);
-    qp_.add(-JointsR::Unit(j), -torque_limit_(j) + offset(j), kQpKeyTorque + 2 * j + 1);
+    qp_.add(JointsR::Unit(j), -torque_limit_(j), kQpKeyTorque + 2 * j);
+    qp_.add(-JointsR::Unit(j), -torque_limit_(j), kQpKeyTorque + 2 * j + 1);
   }
   add_joint_range_limits(s);
   const std::int64_t solve_start_ns = solve_clock_ != nullptr ? solve_clock_->now_ns() : 0;
@@ -278,7 +272,6 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
   // torque is held instead. Counted, not a fault: contact limits can be briefly infeasible
   // while a foot loads.
   if (result.status == Qp::Status::kOptimal) {
-    tau += offset;
     qp_last_tau_ = tau;
     qp_last_valid_ = true;
   } else {
@@ -312,27 +305,6 @@ inline void SitToStandController<ModelH, ModelR>::add_base_orientation_task(
 }
 
 template <typename ModelH, typename ModelR>
-inline void SitToStandController<ModelH, ModelR>::pelvis_tilt_torque(
-    const Sensors& s, const PelvisError& e, JointsR& offset) const noexcept {
-  using J = typename ModelR::Joint;
-  const PelvisTiltFeedback& g = config_.pelvis_tilt_feedback;
-  const double k = standing_ramp_ * g.stiffness_Nm_rad;
-  const double u_pitch = k * (-e.angle_rad(1) - g.damping_s * e.rate_rad_s(1));
-  offset(static_cast<int>(J::l_hip_pitch)) += u_pitch;
-  offset(static_cast<int>(J::r_hip_pitch)) += u_pitch;
-  offset(static_cast<int>(J::torso_pitch)) -= u_pitch;
-  // The roll signs that held in the plant; with each of the three other sets tried it fell.
-  const double u_roll = k * (-e.angle_rad(0) - g.damping_s * e.rate_rad_s(0));
-  offset(static_cast<int>(J::l_hip_roll)) -= u_roll;
-  offset(static_cast<int>(J::r_hip_roll)) -= u_roll;
-  offset(static_cast<int>(J::torso_roll)) += u_roll;
-  // The torso's yaw toward zero, its standing posture: a joint PD.
-  const hal::JointSample& yaw = s.robot.joints[static_cast<int>(J::torso_yaw)];
-  offset(static_cast<int>(J::torso_yaw)) -= standing_ramp_ * g.yaw_stiffness_Nm_rad *
-                                            (yaw.position_rad + g.damping_s * yaw.velocity_rad_s);
-}
-
-template <typename ModelH, typename ModelR>
 inline void SitToStandController<ModelH, ModelR>::add_standing_posture_task(
     const Sensors& s, const JointsR& posture, Eigen::Matrix<double, kNR, kNR>& P,
     JointsR& q) const noexcept {
@@ -340,10 +312,10 @@ inline void SitToStandController<ModelH, ModelR>::add_standing_posture_task(
   for (int j = 0; j < kNR; ++j) {
     if (arm_joint_[j]) continue;  // the arms have their own standing weight
     const hal::JointSample& x = s.robot.joints[j];
-    const double target =
-        g.stiffness_1_s2 * (posture(j) - x.position_rad) - g.damping_1_s * x.velocity_rad_s;
     const double inertia = dR_.mass_matrix(6 + j, 6 + j);
     const double w = standing_ramp_ * g.weight * inertia * inertia;
+    const double k = std::max(g.stiffness_1_s2, g.min_stiffness_Nm_rad / inertia);
+    const double target = k * (posture(j) - x.position_rad) - 2.0 * std::sqrt(k) * x.velocity_rad_s;
     const JointsR h = qp_H_.row(j).transpose();
     P.noalias() += w * h * h.transpose();
     q.noalias() += w * (qp_a0_(j) - target) * h;

@@ -90,12 +90,9 @@ class BenchTablesTest(unittest.TestCase):
         seated = rows["`controller_tick` (seated)"]
         self.assertEqual(seated[1:8], ["25.1", "24.8-26.0", "24.0", "57.0", "120", "-", "5.9x"])
         self.assertEqual(seated[8], "<= 20 us: **missed**")
-        tilt = rows["`controller_tick_standing/with_tilt_feedback`"]
-        self.assertEqual(tilt[1:8], ["29.0", "28.5-30.5", "27.5", "65.0", "140", "0", "-"])
-        self.assertEqual(tilt[8], "<= 30 us, p99.9 <= 60 us: **missed** (p99.9)")
-        no_tilt = rows["`controller_tick_standing/without_tilt_feedback`"]
-        self.assertEqual(no_tilt[1:3], ["56.6", "56.0-58.0"])
-        self.assertEqual(no_tilt[6:9], ["0.50", "-", ""])
+        standing = rows["`controller_tick_standing`"]
+        self.assertEqual(standing[1:8], ["29.0", "28.5-30.5", "27.5", "65.0", "140", "0", "-"])
+        self.assertEqual(standing[8], "<= 30 us, p99.9 <= 60 us: **missed** (p99.9)")
         naive = rows["`naive_dense`"]
         self.assertEqual(naive[1:3], ["148", "146-150"])
         self.assertEqual(naive[7], "baseline")

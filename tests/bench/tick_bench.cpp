@@ -123,13 +123,10 @@ void controller_tick(benchmark::State& state) {
 BENCHMARK(controller_tick)->Repetitions(5)->DisplayAggregatesOnly(true)->MinTime(1.0);
 
 // The tick standing, where the QP on the feet runs with the standing tasks: driven there with
-// synthetic frames (onto_the_feet.hpp), 10 s of ticks, then timed further on; with and without
-// the pelvis-tilt feedback, whose torques shift the QP's limits.
+// synthetic frames (onto_the_feet.hpp), 10 s of ticks, then timed further on.
 struct StandingFixture {
-  explicit StandingFixture(bool feedback) {
-    pact::firmware::ControllerConfig config;
-    config.pelvis_tilt_feedback.enabled = feedback;
-    controller = std::make_unique<Controller>(config);
+  StandingFixture() {
+    controller = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
     controller->init(pact::test::seated_sensor_frame<Model>(0.0));
     pact::test::run_onto_the_feet<Model>(
         *controller, commands, status, [] {}, 80.0, k);
@@ -145,9 +142,8 @@ struct StandingFixture {
   int k = 10000;
 };
 
-void controller_tick_standing(benchmark::State& state, bool feedback) {
-  static StandingFixture with(true), without(false);
-  StandingFixture& f = feedback ? with : without;
+void controller_tick_standing(benchmark::State& state) {
+  static StandingFixture f;
   const std::uint64_t failures_before = f.controller->qp_failures();
   const int k_before = f.k;
   timed(state, [&] { f.tick(); });
@@ -157,14 +153,7 @@ void controller_tick_standing(benchmark::State& state, bool feedback) {
   if (f.status.faults != 0) state.SkipWithError("controller faulted");
   if (f.status.state != pact::firmware::SitToStandState::kLift) state.SkipWithError("not up");
 }
-BENCHMARK_CAPTURE(controller_tick_standing, with_tilt_feedback, true)
-    ->Repetitions(5)
-    ->DisplayAggregatesOnly(true)
-    ->MinTime(1.0);
-BENCHMARK_CAPTURE(controller_tick_standing, without_tilt_feedback, false)
-    ->Repetitions(5)
-    ->DisplayAggregatesOnly(true)
-    ->MinTime(1.0);
+BENCHMARK(controller_tick_standing)->Repetitions(5)->DisplayAggregatesOnly(true)->MinTime(1.0);
 
 void naive_dense(benchmark::State& state) {
   Fixture& f = fixture();

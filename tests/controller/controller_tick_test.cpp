@@ -496,17 +496,16 @@ std::vector<std::array<double, Model::kNumJoints>> commands_on_the_feet(
 }
 
 // Standing (state 4 once its CoM move has ended) the momentum observer, the base-orientation
-// task, the standing posture task and the pelvis-tilt feedback act, and nothing else changes: until
-// then the commands are those of a controller without them, bit for bit. The synthetic frame never
-// moves, so the sensors' momentum rate (160 N on the feet and 40 N forward on the hands against the
-// robot's weight) is far from what the model predicts: the observer's estimate must grow from zero.
+// task and the standing posture task act, and nothing else changes: until then the commands are
+// those of a controller without them, bit for bit. The synthetic frame never moves, so the
+// sensors' momentum rate (160 N on the feet and 40 N forward on the hands against the robot's
+// weight) is far from what the model predicts: the observer's estimate must grow from zero.
 TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) {
   using pact::firmware::SitToStandState;
   pact::firmware::ControllerConfig without;
   without.momentum_observer.enabled = false;
   without.base_orientation.enabled = false;
   without.standing_posture.enabled = false;
-  without.pelvis_tilt_feedback.enabled = false;
   const int ticks = 9000;
   SitToStandState end_b{};
   const auto before = commands_on_the_feet(without, ticks, end_b);
@@ -552,50 +551,6 @@ TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) 
   EXPECT_EQ(same_before, k - standing_ticks) << "before standing, the same commands";
   EXPECT_GT(differ_standing, standing_ticks - 5) << "standing, other commands";
   EXPECT_GT(biased, standing_ticks / 2) << "the observer saw the model's error";
-}
-
-// Standing, the pelvis-tilt feedback's torques go onto the QP's answer at the hips and the
-// torso, and the QP's sole limits hold for the sum: the same run with and without it.
-TEST(ControllerTickStanding, ThePelvisTiltFeedbackActsAtHipsAndTorsoWithinTheSoleLimits) {
-  using pact::firmware::SitToStandState;
-  using J = Model::Joint;
-  const pact::firmware::ControllerConfig with;
-  pact::firmware::ControllerConfig without = with;
-  without.pelvis_tilt_feedback.enabled = false;
-  const int ticks = 9000;
-  SitToStandState end_b{};
-  const auto commands_b = commands_on_the_feet(without, ticks, end_b);
-  ASSERT_EQ(end_b, SitToStandState::kLift);
-  auto a = std::make_unique<Controller>(with);
-  ASSERT_TRUE(a->init(seated_frame(0.0)));
-  Commands cmd_a;
-  TickStatus status_a;
-  int k = 0, standing_ticks = 0, hips_differ = 0, soles = 0, at_an_edge = 0;
-  double largest_change_Nm = 0.0;
-  run_onto_the_feet(
-      *a, cmd_a, status_a,
-      [&] {
-        const auto& sm = a->state_machine();
-        const bool up = sm.state() == SitToStandState::kLift &&
-                        status_a.time_s >= sm.state_entry_time_s() + sm.parameters().com_duration_s;
-        const auto& before = commands_b[k++];
-        if (!up) return;
-        ++standing_ticks;
-        expect_soles_within_limits_now(*a, status_a, with, soles, at_an_edge);
-        const double d = std::abs(cmd_a.joints[static_cast<int>(J::l_hip_pitch)].setpoint -
-                                  before[static_cast<int>(J::l_hip_pitch)]);
-        hips_differ += d > 1e-3;
-        for (int j = 0; j < Model::kNumJoints; ++j) {
-          largest_change_Nm =
-              std::max(largest_change_Nm, std::abs(cmd_a.joints[j].setpoint - before[j]));
-          EXPECT_LE(std::abs(cmd_a.joints[j].setpoint), Model::kJointLimits[j].effort_Nm + 1e-9);
-        }
-      },
-      80.0, ticks);
-  EXPECT_GT(standing_ticks, 1000) << "the run reached standing";
-  EXPECT_EQ(soles, 2 * standing_ticks);
-  EXPECT_GT(hips_differ, standing_ticks / 2) << "the feedback acts on the hips";
-  EXPECT_GT(largest_change_Nm, 0.1);
 }
 
 }  // namespace

@@ -113,9 +113,9 @@ std::unique_ptr<pact::demo::ModelCheck> ModelCheckOfTheWholeRun::check_;
 // On the feet the partner's hands carrying the bar's share of their load too (the check's
 // model 8, from both agents' hand readings as seated), against the controller's model there
 // (the hand pairs alone) on the same ticks: the robot's hand forces while the feet load
-// 11.6 -> 3.5 N RMS and standing 6.6 -> 1.9 N, inside issue 23's 5 N, and the partner's hands
-// standing 3.8 -> 1.2 m/s^2. Closed loop it is not the controller's: docs/controller.md, "The
-// bar's share on the feet".
+// 11.6 -> 3.5 N RMS and standing 10.5 -> 2.2 N, inside issue 23's 5 N, and the partner's hands
+// standing 7.7 -> 1.5 m/s^2. Closed loop it is not the controller's: docs/controller.md, "The
+// bar's share on the feet, and the pelvis's tilt".
 TEST_F(ModelCheckOfTheWholeRun, OnTheFeetTheBarsSharePredictsTheHands) {
   const pact::demo::ModelCheckTable own = table(0), share = table(8);
   ASSERT_GT(own[3][kLinearRate].ticks, 4000) << "the lift reached and held";
@@ -132,8 +132,8 @@ TEST_F(ModelCheckOfTheWholeRun, OnTheFeetTheBarsSharePredictsTheHands) {
 
 // On the feet, the bar's loop between the robot's hands (ContactModel::rigid_bar_loop, the
 // check's model 5) against the controller's model on the same ticks. In the lift it predicts
-// the partner's hands nearly still, as the bar holds them (measured 3.8 -> 1.0 m/s^2 RMS), and
-// the momentum rate and the joint accelerations better (10.1 -> 8.9 N, 48 -> 40 rad/s^2); but
+// the partner's hands nearly still, as the bar holds them (measured 7.7 -> 1.1 m/s^2 RMS), and
+// the momentum rate and the joint accelerations better (10.3 -> 9.5 N, 58 -> 41 rad/s^2); but
 // the robot's hand forces worse while the feet load (state 3: 11.6 -> 15.3 N), the squeeze the
 // plant's grips give under being the loop's instantaneous internal force.
 TEST_F(ModelCheckOfTheWholeRun, OnTheFeetTheBarsLoopHoldsThePartnersHandsButNotTheGripsSqueeze) {
@@ -149,8 +149,8 @@ TEST_F(ModelCheckOfTheWholeRun, OnTheFeetTheBarsLoopHoldsThePartnersHandsButNotT
 // Most of what the controller's model misses of the robot's own motion is the boards: driven
 // by the torque they applied over the step (their lag and the gearbox friction, the check's
 // model 6) instead of the command, it predicts the standing robot's base angular acceleration
-// within 2.8 rad/s^2 RMS instead of 12.4 (the plant's RMS is 7.9: from the command it does
-// worse than predicting none), the momentum rate within 5.7 N instead of 10.1, and seated the
+// within 3.9 rad/s^2 RMS instead of 12.6 (the plant's RMS is 7.9: from the command it does
+// worse than predicting none), the momentum rate within 6.5 N instead of 10.3, and seated the
 // rate within 13.8 N, under issue 23's 5 % of the weight (16.2 N), where the command gives 17.9.
 TEST_F(ModelCheckOfTheWholeRun, TheBoardsTorqueIsWhatTheModelMissesOfTheRobotsMotion) {
   const pact::demo::ModelCheckTable own = table(0), applied = table(6);
@@ -166,8 +166,8 @@ TEST_F(ModelCheckOfTheWholeRun, TheBoardsTorqueIsWhatTheModelMissesOfTheRobotsMo
 // The partner's joint torques as its boards applied them over the step (the check's model 7)
 // instead of the one-tick-old reading the controller has: its position servo's response since
 // the reading, the torque loop's lag and the friction. On the feet nothing the model predicts
-// moves by more than a tenth (the robot's hands 6.6 -> 6.5 N standing, the partner's hands 3.8
-// both ways): this bench's partner boards, explicit over a step, give the model nothing that a
+// moves by more than a tenth (the robot's hands 10.5 -> 10.4 N standing, the partner's hands
+// 7.7 both ways): this bench's partner boards, explicit over a step, give the model nothing that a
 // model of their impedance could take.
 TEST_F(ModelCheckOfTheWholeRun, ThePartnersTorqueReadingIsAsGoodAsWhatItsBoardsApplied) {
   const pact::demo::ModelCheckTable own = table(0), partner = table(7);

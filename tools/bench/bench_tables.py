@@ -70,11 +70,8 @@ TABLES = {
             Row("controller_tick", "`controller_tick` (seated)", "naive_dense",
                 [("median", 20e3)]),
             # naive_dense is the seated tick's chain: no baseline for the standing one.
-            Row("controller_tick_standing/with_tilt_feedback",
-                "`controller_tick_standing/with_tilt_feedback`",
+            Row("controller_tick_standing", "`controller_tick_standing`",
                 targets=[("median", 30e3), ("p99.9_us", 60.0)]),
-            Row("controller_tick_standing/without_tilt_feedback",
-                "`controller_tick_standing/without_tilt_feedback`"),
             Row("naive_dense", "`naive_dense`"),
         ],
         counters=["p50_us", "p99.9_us", "max_us", "qp_failed_pct"],

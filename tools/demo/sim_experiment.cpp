@@ -25,7 +25,6 @@ SimExperiment make_sim_experiment(const ExperimentOptions& o) {
   e.controller.momentum_observer.enabled = o.standing_tasks;
   e.controller.base_orientation.enabled = o.standing_tasks;
   e.controller.standing_posture.enabled = o.standing_tasks;
-  e.controller.pelvis_tilt_feedback.enabled = o.standing_tasks;
   e.controller.period_s = e.plant.period_s;
   // The controller's grip on the bar is the bench's (ContactModel says why the soles and
   // thighs are rigid).
@@ -86,11 +85,7 @@ void adapt_to_scene(SimExperiment& e, const ExperimentOptions& o) {
   st.states[3].com_delta_m.z() = 0.16;
   if (o.force_filter_s >= 0.0) st.force_filter_time_constant_s = o.force_filter_s;
   // The QP's friction pyramid at half the plant's 1/3, a value found on the earlier bench and not
-  // derived. With the base's rate from the anchored sole, at 0.3 the nominal run's torques rang
-  // at 170 Hz as the pelvis-tilt feedback ramped in and a sensor limit tripped at 7.9 s. With the
-  // gyro's rate 0.3 stands in every robustness case at 40 s, but the CoM settles more slowly:
-  // at 14 s the nominal run's is 13.6 mm from its reference, at 0.15 within 1 cm, and heels
-  // touch the chair's face with 1-4 N in 9 of the 26 standing runs (docs/simulation.md).
+  // derived; docs/simulation.md has what the controller's 0.3 gives on this bench.
   e.controller.qp.friction_coefficient = 0.15;
 }
 

@@ -86,7 +86,6 @@ std::unique_ptr<Target> make_socketcan_target(const daemon::RuntimeConfig& c, st
   cc.momentum_observer.enabled = c.standing_tasks;
   cc.base_orientation.enabled = c.standing_tasks;
   cc.standing_posture.enabled = c.standing_tasks;
-  cc.pelvis_tilt_feedback.enabled = c.standing_tasks;
   if (c.force_filter_s >= 0.0) cc.sit_to_stand.force_filter_time_constant_s = c.force_filter_s;
   // What every joint board is told at start: the model's position limits and the torque
   // limit the controller saturates at (the board's own limit is then a second line); the

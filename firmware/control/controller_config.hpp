@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -95,7 +96,8 @@ struct BaseOrientationTask {
 // friction, which the model does not carry: near rest a board takes up to its Coulomb torque
 // (0.3 N m on this bench's boards) out of what it is commanded, and a posture torque below
 // that moves nothing. At the stand's bound (3 degrees, 0.05 rad) the task's torque is to be
-// twice that: 2 x 0.3 / 0.05 = 12 N m/rad. At k = 10 1/s^2 alone the torso's yaw (M_jj
+// twice that: 2 x 0.3 / 0.05 = 12 N m/rad, which on this robot raises every torso and leg joint
+// (their M_jj are 0.002-0.51 kg m^2 standing). At k = 10 1/s^2 alone the torso's yaw (M_jj
 // 0.11 kg m^2) has 1.1 N m/rad, the hips' yaw (0.006) 0.06 and the ankles (0.002-0.003)
 // 0.02-0.03: three mass-error seeds twisted and fell after 33-36 s standing (docs/controller.md,
 // "Standing tasks"). The damping is critical for each joint's own inertia, 2 sqrt(k_j).
@@ -104,6 +106,11 @@ struct StandingPostureTask {
   double weight = 1.0;                 // per (N m)^2, as the momentum rows' N^2 and (N m)^2
   double stiffness_1_s2 = 10.0;        // k_j where M_jj k_j is above the floor
   double min_stiffness_Nm_rad = 12.0;  // M_jj k_j at least this: twice the boards' friction
+
+  // k_j for a joint whose own inertia is inertia_kg_m2 (> 0); its damping is 2 sqrt(k_j).
+  double stiffness_1_s2_for(double inertia_kg_m2) const noexcept {
+    return std::max(stiffness_1_s2, min_stiffness_Nm_rad / inertia_kg_m2);
+  }
 };
 
 // How the robot's contacts give over a tick (ContactCompliance). The grips are compliant: a

@@ -314,7 +314,7 @@ inline void SitToStandController<ModelH, ModelR>::add_standing_posture_task(
     const hal::JointSample& x = s.robot.joints[j];
     const double inertia = dR_.mass_matrix(6 + j, 6 + j);
     const double w = standing_ramp_ * g.weight * inertia * inertia;
-    const double k = std::max(g.stiffness_1_s2, g.min_stiffness_Nm_rad / inertia);
+    const double k = g.stiffness_1_s2_for(inertia);
     const double target = k * (posture(j) - x.position_rad) - 2.0 * std::sqrt(k) * x.velocity_rad_s;
     const JointsR h = qp_H_.row(j).transpose();
     P.noalias() += w * h * h.transpose();

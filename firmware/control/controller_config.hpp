@@ -73,10 +73,9 @@ struct QpSettings {
 // standing still): the pelvis 9 degrees forward, the QP planning 1.3 rad/s^2 of pitch back, the
 // plant still. Part is the on-feet model's missing bar's share, the rest the boards' torque
 // loop and friction (docs/controller.md, "The bar's share on the feet, and the pelvis's
-// tilt"). k = 200 1/s^2
-// puts that equilibrium, 1.3 / k, at 6.5 mrad (0.37 degrees), inside the stand's 3 degree
-// bound. The damping is critical, 2 sqrt(k): a 2.3 Hz loop, far below the 1 kHz tick and the
-// boards' 2 ms torque lag.
+// tilt"). k = 200 1/s^2 puts that equilibrium, 1.3 / k, at 6.5 mrad (0.37 degrees), inside
+// the stand's 3 degree bound. The damping is critical, 2 sqrt(k): a 2.3 Hz loop, far below
+// the 1 kHz tick and the boards' 2 ms torque lag.
 struct BaseOrientationTask {
   bool enabled = true;
   double weight = 3.0;            // per (rad/s^2)^2, against the momentum rows' N^2 and (N m)^2

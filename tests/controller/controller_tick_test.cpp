@@ -553,4 +553,33 @@ TEST(ControllerTickStanding, TheStandingTasksActOnlyStandingAndAllocateNothing) 
   EXPECT_GT(biased, standing_ticks / 2) << "the observer saw the model's error";
 }
 
+// Standing, the base and posture tasks are terms of the QP, so its limits bind what it sends:
+// on every standing tick each sole's wrench is inside its friction and CoP limits and no
+// torque is over its limit.
+TEST(ControllerTickStanding, WithTheStandingTasksEverySoleStaysInsideItsLimits) {
+  using pact::firmware::SitToStandState;
+  const pact::firmware::ControllerConfig config;
+  auto a = std::make_unique<Controller>(config);
+  ASSERT_TRUE(a->init(seated_frame(0.0)));
+  Commands cmd;
+  TickStatus status;
+  int standing_ticks = 0, soles = 0, at_an_edge = 0;
+  run_onto_the_feet(
+      *a, cmd, status,
+      [&] {
+        const auto& sm = a->state_machine();
+        const bool up = sm.state() == SitToStandState::kLift &&
+                        status.time_s >= sm.state_entry_time_s() + sm.parameters().com_duration_s;
+        if (!up) return;
+        ++standing_ticks;
+        expect_soles_within_limits_now(*a, status, config, soles, at_an_edge);
+        for (int j = 0; j < Model::kNumJoints; ++j) {
+          EXPECT_LE(std::abs(cmd.joints[j].setpoint), Model::kJointLimits[j].effort_Nm + 1e-9);
+        }
+      },
+      80.0, 9000);
+  EXPECT_GT(standing_ticks, 1000) << "the run reached standing";
+  EXPECT_EQ(soles, 2 * standing_ticks);
+}
+
 }  // namespace

@@ -119,6 +119,40 @@ class ConstraintFactor {
     }
   }
 
+  // The solve's two halves, for a product Y^T A^-1 Y that needs only W = L^-1 Y: A^-1 =
+  // L^-T D^+ L^-1, so Y^T A^-1 Y = W^T D^+ W, symmetric, with half the substitutions. x is
+  // row-major with a fixed column count, so that each row operation runs across the columns.
+  // forward_in_place: x <- L^-1 x, for x whose rows above `zero_above` are zero (they stay
+  // so). backward_in_place: x <- L^-T D^+ x on the rows from `first` on, which need no other
+  // rows (L^T is upper triangular); the rows above are left.
+  template <int C>
+  void forward_in_place(Eigen::Matrix<double, Eigen::Dynamic, C, Eigen::RowMajor, kMax, C>& x,
+                        int zero_above = 0) const noexcept {
+    const double* a = L_.data();
+    const int stride = static_cast<int>(L_.outerStride());
+    for (int i = zero_above; i < n_; ++i) {
+      const double* row = a + i * stride;
+      for (int k = std::max(start_[i], zero_above); k < i; ++k) {
+        if (row[k] != 0.0) x.row(i).noalias() -= row[k] * x.row(k);
+      }
+    }
+  }
+  template <int C>
+  void backward_in_place(Eigen::Matrix<double, Eigen::Dynamic, C, Eigen::RowMajor, kMax, C>& x,
+                         int first = 0) const noexcept {
+    for (int i = first; i < n_; ++i) x.row(i) *= D_inv_[i];
+    const double* a = L_.data();
+    const int stride = static_cast<int>(L_.outerStride());
+    for (int k = n_ - 1; k > first; --k) {
+      const double* row = a + k * stride;
+      for (int i = std::max(start_[k], first); i < k; ++i) {
+        if (row[i] != 0.0) x.row(i).noalias() -= row[i] * x.row(k);
+      }
+    }
+  }
+  // D^+ (zero where a pivot was dropped).
+  double pivot_inverse(int i) const noexcept { return D_inv_[i]; }
+
   int dropped_pivots() const noexcept { return dropped_; }
   int rows() const noexcept { return n_; }
 

@@ -155,54 +155,68 @@ class CoupledDynamics {
   }
 
   // Everything R's torques do, as affine maps at the partner torques of set_partner_torques:
-  // the contact wrenches f* = G2 tau_R + f_free, R's joint accelerations dds = H tau_R + a0
+  // the contact wrenches f* = G2 tau_R + f_free (G2 from the rows of R's first environment
+  // contact on, what the QP limits, and zero above them), R's joint accelerations
+  // dds = H tau_R + a0
   // and its base's acceleration dnu_base = H_base tau_R + a0_base (mixed representation:
   // linear, then angular; from M_R dnu = B_R tau_R + Q_R^T f* - h_R). For the QP on the feet.
   //
   // With C = Q_R M_R^-1 (rows x DoFs), G2 = -Gamma^-1 C B_R, and the accelerations' map
-  // M_R^-1 (B_R + Q_R^T G2) = M_R^-1 B_R + C^T G2, because M_R is symmetric: M_R^-1 once, on
-  // all its columns (five six-column solves), and no second solve through the contacts'
-  // columns (M_R^-1 Q_R^T G2 would be four more, on the 23 columns of G2).
+  // M_R^-1 (B_R + Q_R^T G2) = M_R^-1 B_R - C^T Gamma^-1 C B_R, because M_R is symmetric:
+  // M_R^-1 once, on all its columns (five six-column solves), and no solve through the
+  // contacts' columns. With Gamma = L D L^T and W = L^-1 C, C^T Gamma^-1 C = W^T D^+ W: one
+  // forward substitution on C's rows, and G2 = -L^-T D^+ W B_R one backward, from the
+  // environment contacts' rows on (the scene's are last).
   void robot_torque_maps(RowsBy<kNR>& G2, RowsVector& f_free, Eigen::Matrix<double, kNR, kNR>& H,
                          JointsR& a0, Eigen::Matrix<double, 6, kNR>& H_base,
                          Eigen::Matrix<double, 6, 1>& a0_base) noexcept {
     Eigen::Matrix<double, kNvR, kNvR> Minv = Eigen::Matrix<double, kNvR, kNvR>::Identity();
     solve_mass_matrix_in_place(*dR_, Minv);
-    // C = Q_R M_R^-1, a contact's six rows at a time: a contact's rows of Q_R are nonzero only
-    // on the base and its frame's chain (Q_R's columns in qr_columns_), and those of contacts
-    // without R are zero, in Q_R and in C; the products below skip them.
-    RowsBy<kNvR> C(rows(), kNvR);
+    // C = Q_R M_R^-1, row by row: a contact's rows of Q_R are nonzero only on the base and its
+    // frame's chain (Q_R's columns in qr_columns_), and those of contacts without R are zero,
+    // in Q_R and in C. M^-1 is symmetric: its row j is its column j, contiguous.
+    RowMajorRowsBy<kNvR> C(rows(), kNvR);
     for (int i = 0; i < contacts_.count(); ++i) {
-      auto Ci = C.template middleRows<6>(6 * i);
-      Ci.setZero();
+      C.template middleRows<6>(6 * i).setZero();
       if (!contacts_[i].involves_robot()) continue;
       for (Mask m = qr_columns_[i]; m != 0; m &= m - 1) {
         const int j = lowest_bit(m);
-        // M^-1 is symmetric: its row j is its column j, contiguous.
-        Ci.noalias() += QR_.template block<6, 1>(6 * i, j) * Minv.col(j).transpose();
+        for (int r = 0; r < 6; ++r) {
+          const double q = QR_(6 * i + r, j);
+          if (q != 0.0) C.row(6 * i + r).noalias() += q * Minv.col(j).transpose();
+        }
       }
     }
-    G2 = -C.template rightCols<kNR>();
-    solve_gamma(G2);
-    H = Minv.template bottomRightCorner<kNR, kNR>();
-    H_base = Minv.template topRightCorner<6, kNR>();
     // f_free = -Gamma^-1 push + G3; the push's part alone moves R by C^T (-Gamma^-1 push).
     RowsVector pushed = -partner_push_;
     solve_gamma(pushed);
     f_free = pushed + G3_;
-    pushed_dnu_.setZero();
     DofsR y = -uR_;
-    for (int i = 0; i < contacts_.count(); ++i) {
-      if (!contacts_[i].involves_robot()) continue;
-      const auto Ci = C.template middleRows<6>(6 * i);
-      const auto G2i = G2.template middleRows<6>(6 * i);
-      H.noalias() += Ci.template rightCols<kNR>().transpose() * G2i;
-      H_base.noalias() += Ci.template leftCols<6>().transpose() * G2i;
-      y.noalias() += Ci.transpose() * f_free.template segment<6>(6 * i);
-      pushed_dnu_.noalias() += Ci.transpose() * pushed.template segment<6>(6 * i);
-    }
+    y.noalias() += C.transpose() * f_free;
+    pushed_dnu_.noalias() = C.transpose() * pushed;
     a0 = y.template tail<kNR>();
     a0_base = y.template head<6>();
+
+    // The rows of the contacts before R's first one are zero in C, and so in W.
+    const int zero_above = 6 * first_robot_contact();
+    factor_.forward_in_place(C, zero_above);  // now W
+    RowMajorRowsBy<kNR> G(rows(), kNR);
+    G = C.template rightCols<kNR>();
+    // X = M^-1 B_R - W^T D^+ W B_R, a row of W at a time (fixed-size outer products: at these
+    // sizes a general product's packing costs more than its arithmetic).
+    Eigen::Matrix<double, kNvR, kNR> X = Minv.template rightCols<kNR>();
+    for (int r = zero_above; r < rows(); ++r) {
+      const double d = factor_.pivot_inverse(r);
+      if (d == 0.0) continue;
+      const Eigen::Matrix<double, kNvR, 1> w = d * C.row(r).transpose();
+      X.noalias() -= w * G.row(r);
+    }
+    H = X.template bottomRows<kNR>();
+    H_base = X.template topRows<6>();
+    const int first = 6 * first_robot_environment_contact();
+    factor_.backward_in_place(G, first);
+    G2 = -G;
+    G2.topRows(first).setZero();
   }
 
   // The centroidal momentum task of robot_momentum_task (the same A, b_H, c) from the maps of
@@ -344,6 +358,8 @@ class CoupledDynamics {
  private:
   template <int P>
   using TaskRows = Eigen::Matrix<double, Eigen::Dynamic, P, 0, kMaxRows, P>;
+  template <int P>
+  using RowMajorRowsBy = Eigen::Matrix<double, Eigen::Dynamic, P, Eigen::RowMajor, kMaxRows, P>;
 
   // f* = -Gamma^-1 (push + Q_R M_R^-1 B_R tau_R) + G3.
   void wrenches_from_push(const RowsVector& push, const JointsR& tau_R,
@@ -403,6 +419,19 @@ class CoupledDynamics {
     }
     A = (K_joints - Y.template bottomRows<kNR>()).transpose();
     b_H.noalias() = -St.transpose() * push;
+  }
+
+  // The index of the first contact that touches R (count() when none does).
+  int first_robot_contact() const noexcept {
+    int i = 0;
+    while (i < contacts_.count() && !contacts_[i].involves_robot()) ++i;
+    return i;
+  }
+  // The index of R's first environment contact (count() when it has none).
+  int first_robot_environment_contact() const noexcept {
+    int i = 0;
+    while (i < contacts_.count() && contacts_[i].kind != ContactKind::kRobotEnvironment) ++i;
+    return i;
   }
 
   // out += Q_a x over the contacts that touch agent a, one fixed-size 6-row block at a time.
@@ -571,10 +600,20 @@ class CoupledDynamics {
           give(k, k) += kMinGive;
         }
       }
-      const Matrix6 E = give.inverse();  // fixed 6 x 6: no heap
       const Vector6 a = f_local - (h + r.age_s[i]) * (c.compliance.stiffness * de_local);
-      Gamma_.template block<6, 6>(6 * i, 6 * i).noalias() += W * E * W.transpose();
-      anchor_.template segment<6>(6 * i).noalias() = W * (E * a);
+      if (give.isDiagonal(0.0)) {
+        // A grip's and a thigh's compliance is diagonal in its frame: then so is E, without
+        // the 6 x 6 inverse, and W E one scaling of W's columns (the same numbers as the
+        // dense product, to the bit).
+        const Vector6 e = give.diagonal().cwiseInverse();
+        const Matrix6 WE = W * e.asDiagonal();
+        Gamma_.template block<6, 6>(6 * i, 6 * i).noalias() += WE * W.transpose();
+        anchor_.template segment<6>(6 * i).noalias() = W * e.cwiseProduct(a);
+      } else {
+        const Matrix6 E = give.inverse();  // fixed 6 x 6: no heap
+        Gamma_.template block<6, 6>(6 * i, 6 * i).noalias() += W * E * W.transpose();
+        anchor_.template segment<6>(6 * i).noalias() = W * (E * a);
+      }
     }
   }
 

@@ -12,6 +12,11 @@
 // would be O(q^3) on top. Warm start: rows may carry a key; the constraints active at the last
 // answer are tried first (while violated), which is the order the method may take them in and,
 // from one tick to the next, usually the set it ends with.
+//
+// Bounds on the variables (l_j <= x_j <= u_j) are bounds, not rows: a bound's slack is one
+// entry of x, its J^T n is a row of J, and its z . n one entry of z, where a row costs a
+// product with its normal for each. They keep their identity across solves (the warm start
+// knows them without keys).
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -37,14 +42,23 @@ class DualActiveSetQp {
 
   // The constraints of the next solve: clear(), then add() each row (at most M). A key (>= 0)
   // names the row across solves for the warm start.
-  void clear() noexcept { m_ = 0; }
+  void clear() noexcept {
+    m_ = 0;
+    lower_.setConstant(-kInf);
+    upper_.setConstant(kInf);
+  }
   bool add(const VectorN& n, double b, int key = -1) noexcept {
     if (m_ >= M) return false;
     N_.col(m_) = n;
     b_(m_) = b;
-    key_[m_] = key;
+    key_[m_] = key >= 0 ? key : kNoKey;
     ++m_;
     return true;
+  }
+  // Bounds on x for the next solve (after clear(); infinite where there is none).
+  void set_bounds(const VectorN& lower, const VectorN& upper) noexcept {
+    lower_ = lower;
+    upper_ = upper;
   }
   int count() const noexcept { return m_; }
   // Forgets the last answer's active set (when the problem changes its meaning).
@@ -65,6 +79,7 @@ class DualActiveSetQp {
     J_.setIdentity();
     llt_.matrixU().solveInPlace(J_);
     q_ = 0;
+    active_flag_.fill(false);
     int warm_next = 0;
     auto finish = [&](Status st, int it) {
       res.status = st;
@@ -73,7 +88,8 @@ class DualActiveSetQp {
       if (st == Status::kOptimal) {
         warm_count_ = 0;
         for (int k = 0; k < q_; ++k) {
-          if (key_[active_[k]] >= 0) warm_keys_[warm_count_++] = key_[active_[k]];
+          const int key = key_of(active_[k]);
+          if (key != kNoKey) warm_keys_[warm_count_++] = key;
         }
       }
       return res;
@@ -87,7 +103,7 @@ class DualActiveSetQp {
         if (it >= max_iterations) return finish(Status::kIterationLimit, it);
         // d = J^T n_p; z = J2 d2 (the primal direction in the active set's null space) and
         // r = R^-1 d1 (the multipliers' change).
-        d_.noalias() = J_.transpose() * N_.col(p);
+        normal_times_J(p);
         VectorN z = VectorN::Zero();
         for (int k = q_; k < N; ++k) z.noalias() += d_(k) * J_.col(k);
         VectorN r;
@@ -106,8 +122,8 @@ class DualActiveSetQp {
           }
         }
         // Full (primal) step: the one that makes p active.
-        const double zn = z.dot(N_.col(p));
-        const double s_p = N_.col(p).dot(x) - b_(p);
+        const double zn = normal_dot(p, z);
+        const double s_p = slack(p, x);
         const double t2 = std::abs(zn) > kZero ? -s_p / zn : kInf;
         const double t = std::min(t1, t2);
         if (t >= kInf) return finish(Status::kInfeasible, it);
@@ -128,33 +144,91 @@ class DualActiveSetQp {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
   static constexpr double kZero = 1e-12;
 
-  bool is_active(int i) const noexcept {
-    for (int k = 0; k < q_; ++k) {
-      if (active_[k] == i) return true;
+  // Constraint indices: the rows 0..m-1, then the bounds, M + 2 j (x_j >= l_j) and
+  // M + 2 j + 1 (x_j <= u_j). Keys: a row's own (kNoKey if it has none); a bound's is
+  // kBoundKey - (2 j + side), below every key add() takes.
+  static constexpr int kNoKey = -1;
+  static constexpr int kBoundKey = -2;
+  static constexpr int kCount = M + 2 * N;
+  static bool is_bound(int i) noexcept { return i >= M; }
+  static int bound_variable(int i) noexcept { return (i - M) / 2; }
+  static bool is_upper(int i) noexcept { return ((i - M) & 1) != 0; }
+  int key_of(int i) const noexcept { return is_bound(i) ? kBoundKey - (i - M) : key_[i]; }
+
+  // n_i . v, and n_i . x - b_i.
+  double normal_dot(int i, const VectorN& v) const noexcept {
+    if (!is_bound(i)) return N_.col(i).dot(v);
+    const double vj = v(bound_variable(i));
+    return is_upper(i) ? -vj : vj;
+  }
+  double slack(int i, const VectorN& x) const noexcept {
+    if (!is_bound(i)) return N_.col(i).dot(x) - b_(i);
+    const int j = bound_variable(i);
+    return is_upper(i) ? upper_(j) - x(j) : x(j) - lower_(j);
+  }
+  double bound_value(int i) const noexcept {
+    if (!is_bound(i)) return b_(i);
+    const int j = bound_variable(i);
+    return is_upper(i) ? -upper_(j) : lower_(j);
+  }
+  bool violated(int i, const VectorN& x, double tolerance) const noexcept {
+    return slack(i, x) / (1.0 + std::abs(bound_value(i))) < -tolerance;
+  }
+  // d_ = J^T n_p: for a bound, +-row j of J.
+  void normal_times_J(int p) noexcept {
+    if (!is_bound(p)) {
+      d_.noalias() = J_.transpose() * N_.col(p);
+    } else if (is_upper(p)) {
+      d_ = -J_.row(bound_variable(p)).transpose();
+    } else {
+      d_ = J_.row(bound_variable(p)).transpose();
     }
-    return false;
+  }
+
+  // The constraint a key names this solve, or -1.
+  int find_key(int key) const noexcept {
+    if (key <= kBoundKey) {
+      const int i = M + (kBoundKey - key);
+      const int j = bound_variable(i);
+      const double b = is_upper(i) ? upper_(j) : lower_(j);
+      return std::abs(b) < kInf ? i : -1;
+    }
+    for (int i = 0; i < m_; ++i) {
+      if (key_[i] == key) return i;
+    }
+    return -1;
   }
 
   // The next constraint to add: the last answer's active ones first, while violated, then the
   // most violated one (relative to its bound's size); -1 when none is violated.
   int next_constraint(const VectorN& x, double tolerance, int& warm_next) const noexcept {
     while (warm_next < warm_count_) {
-      const int key = warm_keys_[warm_next++];
-      for (int i = 0; i < m_; ++i) {
-        if (key_[i] != key) continue;
-        if (!is_active(i) && (N_.col(i).dot(x) - b_(i)) / (1.0 + std::abs(b_(i))) < -tolerance)
-          return i;
-        break;
-      }
+      const int i = find_key(warm_keys_[warm_next++]);
+      if (i >= 0 && !active_flag_[i] && violated(i, x, tolerance)) return i;
     }
     int p = -1;
     double worst = -tolerance;
     for (int i = 0; i < m_; ++i) {
-      const double s = N_.col(i).dot(x) - b_(i);
-      const double scale = 1.0 + std::abs(b_(i));
-      if (s / scale < worst && !is_active(i)) {
-        worst = s / scale;
+      const double s = (N_.col(i).dot(x) - b_(i)) / (1.0 + std::abs(b_(i)));
+      if (s < worst && !active_flag_[i]) {
+        worst = s;
         p = i;
+      }
+    }
+    for (int j = 0; j < N; ++j) {  // an infinite bound is never violated
+      if (lower_(j) > -kInf) {
+        const double below = (x(j) - lower_(j)) / (1.0 + std::abs(lower_(j)));
+        if (below < worst && !active_flag_[M + 2 * j]) {
+          worst = below;
+          p = M + 2 * j;
+        }
+      }
+      if (upper_(j) < kInf) {
+        const double above = (upper_(j) - x(j)) / (1.0 + std::abs(upper_(j)));
+        if (above < worst && !active_flag_[M + 2 * j + 1]) {
+          worst = above;
+          p = M + 2 * j + 1;
+        }
       }
     }
     return p;
@@ -175,26 +249,35 @@ class DualActiveSetQp {
     s = b / h;
   }
 
-  // Constraint i enters with its d = J^T n_i (in d_): rotations of J's columns q..N-1 zero
-  // d below position q, and R gains d's first q + 1 entries as one more column. False when n_i
-  // depends on the active set's normals (then it cannot enter).
+  // Constraint i enters with its d = J^T n_i (in d_): one Householder reflection of J's
+  // columns q..N-1 zeroes d below position q, and R gains d's first q + 1 entries as one more
+  // column. False when n_i depends on the active set's normals (then it cannot enter). A
+  // reflection, where Goldfarb and Idnani rotate pair by pair: the N - q - 1 rotations are a
+  // chain of square roots and divisions, each waiting for the last (a third of the solve's
+  // time, perf); the reflection is one square root and a product and a rank-one update of J's
+  // columns, which run across them.
   bool append(int i, double multiplier) noexcept {
     if (q_ >= N) return false;
-    for (int j = N - 1; j > q_; --j) {
-      double c, s, h;
-      givens(d_(j - 1), d_(j), c, s, h);
-      if (s == 0.0) continue;
-      d_(j - 1) = h;
-      d_(j) = 0.0;
-      for (int k = 0; k < N; ++k) {
-        const double a = J_(k, j - 1), b = J_(k, j);
-        J_(k, j - 1) = c * a + s * b;
-        J_(k, j) = -s * a + c * b;
-      }
+    const int n = N - q_;
+    const double below = d_.tail(n - 1).squaredNorm();
+    if (below > 0.0) {
+      // H = 1 - 2 v v^T / v^T v with v = d_q.. - alpha e_1 takes d_q.. to alpha e_1.
+      const double dq = d_(q_);
+      const double alpha = dq > 0.0 ? -std::sqrt(dq * dq + below) : std::sqrt(dq * dq + below);
+      VectorN v;
+      v.head(n) = d_.tail(n);
+      v(0) -= alpha;
+      const double vv = v.head(n).squaredNorm();
+      VectorN Jv;
+      Jv.noalias() = J_.rightCols(n) * v.head(n);
+      J_.rightCols(n).noalias() -= (2.0 / vv) * Jv * v.head(n).transpose();
+      d_(q_) = alpha;
+      d_.tail(n - 1).setZero();
     }
     if (std::abs(d_(q_)) <= kZero * (1.0 + d_.norm())) return false;
     for (int a = 0; a <= q_; ++a) R_(a, q_) = d_(a);
     active_[q_] = i;
+    active_flag_[i] = true;
     u_(q_) = multiplier;
     ++q_;
     return true;
@@ -203,6 +286,7 @@ class DualActiveSetQp {
   // The active constraint at position k leaves: R loses its column k, and rotations of rows
   // (and of J's matching columns) bring it back to upper triangular.
   void remove(int k) noexcept {
+    active_flag_[active_[k]] = false;
     for (int a = k; a + 1 < q_; ++a) {
       active_[a] = active_[a + 1];
       u_(a) = u_(a + 1);
@@ -231,6 +315,9 @@ class DualActiveSetQp {
   Eigen::Matrix<double, M, 1> b_;
   std::array<int, M> key_{};
   int m_ = 0;
+  VectorN lower_ = VectorN::Constant(-kInf);
+  VectorN upper_ = VectorN::Constant(kInf);
+  std::array<bool, kCount> active_flag_{};
   Eigen::LLT<MatrixN> llt_;
   MatrixN J_;                    // L^-T Q
   MatrixN R_ = MatrixN::Zero();  // upper triangular, q x q in use

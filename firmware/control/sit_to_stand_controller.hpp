@@ -218,14 +218,13 @@ class SitToStandController {
   std::uint32_t faults_ = 0;
   std::uint32_t limited_ = 0;
   std::uint64_t tick_count_ = 0;
-  // Both soles' 9 limits, two bounds per torque, two per joint range.
-  static constexpr int kQpRows = 2 * 9 + 4 * kNR;
+  // Both soles' 9 limits and two per joint range; the torque limits are the QP's bounds.
+  static constexpr int kQpRows = 2 * 9 + 2 * kNR;
   using Qp = DualActiveSetQp<kNR, kQpRows>;
   // The QP rows' keys for its warm start: each sole limit by the sole's frame and its row, each
-  // torque bound and joint-range bound by its joint and side.
+  // joint-range bound by its joint and side.
   static constexpr int kQpKeySole = 0;
-  static constexpr int kQpKeyTorque = 9 * ModelR::kNumFrames;
-  static constexpr int kQpKeyRange = kQpKeyTorque + 2 * kNR;
+  static constexpr int kQpKeyRange = 9 * ModelR::kNumFrames;
   Qp qp_;
   typename CoupledDynamics<ModelH, ModelR>::template RowsBy<kNR> qp_G2_;  // f* = G2 tau + f_free
   typename CoupledDynamics<ModelH, ModelR>::RowsVector qp_f_free_;

@@ -256,10 +256,7 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
   if (standing_ && config_.standing_posture.enabled) add_standing_posture_task(s, posture, P, q);
   qp_.clear();
   add_sole_limits();
-  for (int j = 0; j < kNR; ++j) {
-    qp_.add(JointsR::Unit(j), -torque_limit_(j), kQpKeyTorque + 2 * j);
-    qp_.add(-JointsR::Unit(j), -torque_limit_(j), kQpKeyTorque + 2 * j + 1);
-  }
+  qp_.set_bounds(-torque_limit_, torque_limit_);
   add_joint_range_limits(s);
   const std::int64_t solve_start_ns = solve_clock_ != nullptr ? solve_clock_->now_ns() : 0;
   qp_result_ = qp_.solve(P, q, tau, config_.qp.max_iterations);

@@ -204,8 +204,17 @@ TEST_F(CoupledDynamicsTest, RobotTorqueMapsMatchTheKktSolve) {
     Eigen::Matrix<double, 6, kN> Hbase;
     Eigen::Matrix<double, 6, 1> a0_base;
     coupled_.robot_torque_maps(G2, f_free, Hmap, a0, Hbase, a0_base);
+    // G2 from R's first environment contact's rows on (the QP's), and zero above; f_free on
+    // every row.
+    int first = 0;
+    while (contacts[first].kind != pact::firmware::ContactKind::kRobotEnvironment) ++first;
+    const int from = 6 * first, below = G2.rows() - from;
     const Eigen::VectorXd f = G2 * tau_R + f_free;
-    EXPECT_LT((f - ref.f).norm(), 1e-9 * (1.0 + ref.f.norm()));
+    EXPECT_LT((f - ref.f).tail(below).norm(), 1e-9 * (1.0 + ref.f.norm()));
+    EXPECT_TRUE(G2.topRows(from).isZero(0.0));
+    Coupled::RowsBy<kN> G1_ref, G2_ref;
+    coupled_.explicit_gains(G1_ref, G2_ref);
+    EXPECT_LT((f_free - (ref.f - G2_ref * tau_R)).norm(), 1e-9 * (1.0 + ref.f.norm()));
     const Joints dds = Hmap * tau_R + a0;
     const Joints dds_ref = ref.dV.segment<kN>(kNv + 6);
     EXPECT_LT((dds - dds_ref).norm(), 1e-9 * (1.0 + dds_ref.norm()));

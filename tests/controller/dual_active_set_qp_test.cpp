@@ -13,7 +13,7 @@
 namespace {
 
 constexpr int kN = 23;
-constexpr int kM = 64;
+constexpr int kM = 80;
 using Qp = pact::firmware::DualActiveSetQp<kN, kM>;
 using VectorN = Qp::VectorN;
 using MatrixN = Qp::MatrixN;
@@ -123,6 +123,71 @@ TEST(DualActiveSetQp, AWarmStartTriesTheLastActiveSetFirst) {
     warm_total += w.iterations;
     cold_total += c.iterations;
   }
+  EXPECT_LT(warm_total, cold_total) << "warm " << warm_total << " cold " << cold_total;
+}
+
+// Bounds on the variables are bounds (set_bounds), not rows: the same answer as the same bounds
+// given as rows, which meets the KKT conditions; with bounds binding on many variables, as the
+// torque limits do on the feet. Warm-started, the next solve keeps that answer in fewer
+// iterations: the active bounds are tried first too.
+TEST(DualActiveSetQp, BoundsAsBoundsGiveTheAnswerOfTheSameBoundsAsRows) {
+  std::mt19937 rng(13);
+  std::normal_distribution<double> n;
+  int bound_active = 0, warm_total = 0, cold_total = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const int rows = 20;
+    Problem p = random_problem(rng, rows);
+    VectorN lower, upper;
+    for (int j = 0; j < kN; ++j) {
+      lower(j) = -1.0 - std::abs(n(rng));  // x = 0 stays feasible
+      upper(j) = 1.0 + std::abs(n(rng));
+    }
+    // The same problem with the bounds as rows: x_j >= l_j and -x_j >= -u_j.
+    Problem as_rows = p;
+    as_rows.N.conservativeResize(kN, rows + 2 * kN);
+    as_rows.b.conservativeResize(rows + 2 * kN);
+    for (int j = 0; j < kN; ++j) {
+      as_rows.N.col(rows + 2 * j) = VectorN::Unit(j);
+      as_rows.b(rows + 2 * j) = lower(j);
+      as_rows.N.col(rows + 2 * j + 1) = -VectorN::Unit(j);
+      as_rows.b(rows + 2 * j + 1) = -upper(j);
+    }
+    Qp bounds, reference;
+    auto load = [&](Qp& qp) {
+      qp.clear();
+      for (int i = 0; i < rows; ++i) ASSERT_TRUE(qp.add(p.N.col(i), p.b(i), i));
+      qp.set_bounds(lower, upper);
+    };
+    load(bounds);
+    reference.clear();
+    for (int i = 0; i < rows + 2 * kN; ++i)
+      ASSERT_TRUE(reference.add(as_rows.N.col(i), as_rows.b(i)));
+    VectorN x, x_ref;
+    const auto r = bounds.solve(p.G, p.g, x, 500);
+    const auto r_ref = reference.solve(p.G, p.g, x_ref, 500);
+    ASSERT_EQ(r.status, Qp::Status::kOptimal) << "trial " << trial;
+    ASSERT_EQ(r_ref.status, Qp::Status::kOptimal) << "trial " << trial;
+    expect_kkt(as_rows, x, 1e-7);
+    EXPECT_LT((x - x_ref).norm(), 1e-7 * (1.0 + x_ref.norm())) << "trial " << trial;
+    EXPECT_EQ(r.active, r_ref.active);
+    for (int j = 0; j < kN; ++j) {
+      bound_active += std::abs(x(j) - lower(j)) < 1e-9 || std::abs(x(j) - upper(j)) < 1e-9;
+    }
+    // The next tick: warm against cold, the same answer.
+    for (int j = 0; j < kN; ++j) p.g(j) += 2.0 * n(rng);
+    load(bounds);
+    VectorN x_warm, x_cold;
+    const auto w = bounds.solve(p.G, p.g, x_warm, 500);
+    Qp cold;
+    load(cold);
+    const auto c = cold.solve(p.G, p.g, x_cold, 500);
+    ASSERT_EQ(w.status, Qp::Status::kOptimal);
+    ASSERT_EQ(c.status, Qp::Status::kOptimal);
+    EXPECT_LT((x_warm - x_cold).norm(), 1e-7 * (1.0 + x_cold.norm()));
+    warm_total += w.iterations;
+    cold_total += c.iterations;
+  }
+  EXPECT_GT(bound_active, 20) << "the bounds bind";
   EXPECT_LT(warm_total, cold_total) << "warm " << warm_total << " cold " << cold_total;
 }
 

@@ -157,9 +157,9 @@ class CoupledDynamics {
   // Everything R's torques do, as affine maps at the partner torques of set_partner_torques:
   // the contact wrenches f* = G2 tau_R + f_free (G2 from the rows of R's first environment
   // contact on, what the QP limits, and zero above them), R's joint accelerations
-  // dds = H tau_R + a0
-  // and its base's acceleration dnu_base = H_base tau_R + a0_base (mixed representation:
-  // linear, then angular; from M_R dnu = B_R tau_R + Q_R^T f* - h_R). For the QP on the feet.
+  // dds = H tau_R + a0 and its base's acceleration dnu_base = H_base tau_R + a0_base (mixed
+  // representation: linear, then angular; from M_R dnu = B_R tau_R + Q_R^T f* - h_R). For the
+  // QP on the feet.
   //
   // With C = Q_R M_R^-1 (rows x DoFs), G2 = -Gamma^-1 C B_R, and the accelerations' map
   // M_R^-1 (B_R + Q_R^T G2) = M_R^-1 B_R - C^T Gamma^-1 C B_R, because M_R is symmetric:

@@ -62,6 +62,28 @@ void expect_kkt(const Problem& p, const VectorN& x, double tol) {
   }
 }
 
+// The next tick's problem, p's gradient moved, solved by `warm` (which solved p last) and by a
+// fresh solver, both loaded by `load`: the same answer; their iterations are added to the
+// totals. Returns the warm answer.
+template <typename Load>
+VectorN next_tick_warm_and_cold(Problem& p, std::mt19937& rng, Qp& warm, Load load, int& warm_total,
+                                int& cold_total) {
+  std::normal_distribution<double> n;
+  for (int j = 0; j < kN; ++j) p.g(j) += 2.0 * n(rng);
+  load(warm);
+  VectorN x_warm, x_cold;
+  const auto w = warm.solve(p.G, p.g, x_warm, 500);
+  Qp cold;
+  load(cold);
+  const auto c = cold.solve(p.G, p.g, x_cold, 500);
+  EXPECT_EQ(w.status, Qp::Status::kOptimal);
+  EXPECT_EQ(c.status, Qp::Status::kOptimal);
+  EXPECT_LT((x_warm - x_cold).norm(), 1e-7 * (1.0 + x_cold.norm()));
+  warm_total += w.iterations;
+  cold_total += c.iterations;
+  return x_warm;
+}
+
 TEST(DualActiveSetQp, WithNothingBindingItIsTheUnconstrainedMinimizer) {
   std::mt19937 rng(3);
   Problem p = random_problem(rng, 0);
@@ -95,7 +117,6 @@ TEST(DualActiveSetQp, RandomBadlyConditionedProblemsMeetTheKktConditions) {
 // the answer's or close to it. The same answer as a cold solve, in fewer iterations.
 TEST(DualActiveSetQp, AWarmStartTriesTheLastActiveSetFirst) {
   std::mt19937 rng(5);
-  std::normal_distribution<double> n;
   int warm_total = 0, cold_total = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const int rows = 40;
@@ -109,19 +130,8 @@ TEST(DualActiveSetQp, AWarmStartTriesTheLastActiveSetFirst) {
     VectorN x;
     const auto first = warm.solve(p.G, p.g, x, 500);
     ASSERT_EQ(first.status, Qp::Status::kOptimal);
-    for (int j = 0; j < kN; ++j) p.g(j) += 2.0 * n(rng);  // the next tick
-    load(warm);
-    VectorN x_warm, x_cold;
-    const auto w = warm.solve(p.G, p.g, x_warm, 500);
-    Qp cold;
-    load(cold);
-    const auto c = cold.solve(p.G, p.g, x_cold, 500);
-    ASSERT_EQ(w.status, Qp::Status::kOptimal);
-    ASSERT_EQ(c.status, Qp::Status::kOptimal);
+    const VectorN x_warm = next_tick_warm_and_cold(p, rng, warm, load, warm_total, cold_total);
     expect_kkt(p, x_warm, 1e-7);
-    EXPECT_LT((x_warm - x_cold).norm(), 1e-7 * (1.0 + x_cold.norm()));
-    warm_total += w.iterations;
-    cold_total += c.iterations;
   }
   EXPECT_LT(warm_total, cold_total) << "warm " << warm_total << " cold " << cold_total;
 }
@@ -173,19 +183,7 @@ TEST(DualActiveSetQp, BoundsAsBoundsGiveTheAnswerOfTheSameBoundsAsRows) {
     for (int j = 0; j < kN; ++j) {
       bound_active += std::abs(x(j) - lower(j)) < 1e-9 || std::abs(x(j) - upper(j)) < 1e-9;
     }
-    // The next tick: warm against cold, the same answer.
-    for (int j = 0; j < kN; ++j) p.g(j) += 2.0 * n(rng);
-    load(bounds);
-    VectorN x_warm, x_cold;
-    const auto w = bounds.solve(p.G, p.g, x_warm, 500);
-    Qp cold;
-    load(cold);
-    const auto c = cold.solve(p.G, p.g, x_cold, 500);
-    ASSERT_EQ(w.status, Qp::Status::kOptimal);
-    ASSERT_EQ(c.status, Qp::Status::kOptimal);
-    EXPECT_LT((x_warm - x_cold).norm(), 1e-7 * (1.0 + x_cold.norm()));
-    warm_total += w.iterations;
-    cold_total += c.iterations;
+    next_tick_warm_and_cold(p, rng, bounds, load, warm_total, cold_total);
   }
   EXPECT_GT(bound_active, 20) << "the bounds bind";
   EXPECT_LT(warm_total, cold_total) << "warm " << warm_total << " cold " << cold_total;

@@ -264,7 +264,7 @@ void expect_soles_within_limits_now(const Controller& controller, const TickStat
 
 // Checks every sole limit of the QP on the feet, on a controller built from `config`.
 void expect_soles_within_limits(const pact::firmware::ControllerConfig& config) {
-  const auto owned = std::make_unique<Controller>(config);  // 140 kB: not on the stack
+  const auto owned = std::make_unique<Controller>(config);  // 231 kB: not on the stack
   Controller& controller = *owned;
   ASSERT_TRUE(controller.init(seated_frame(0.0)));
   Commands cmd;

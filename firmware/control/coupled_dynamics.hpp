@@ -198,7 +198,7 @@ class CoupledDynamics {
     a0_base = y.template head<6>();
 
     // The rows of the contacts before R's first one are zero in C, and so in W.
-    const int zero_above = 6 * first_robot_contact();
+    const int zero_above = 6 * first_contact([](const Contact& c) { return c.involves_robot(); });
     factor_.forward_in_place(C, zero_above);  // now W
     RowMajorRowsBy<kNR> G(rows(), kNR);
     G = C.template rightCols<kNR>();
@@ -213,7 +213,9 @@ class CoupledDynamics {
     }
     H = X.template bottomRows<kNR>();
     H_base = X.template topRows<6>();
-    const int first = 6 * first_robot_environment_contact();
+    const int first = 6 * first_contact([](const Contact& c) {
+                        return c.kind == ContactKind::kRobotEnvironment;
+                      });
     factor_.backward_in_place(G, first);
     G2 = -G;
     G2.topRows(first).setZero();
@@ -421,16 +423,11 @@ class CoupledDynamics {
     b_H.noalias() = -St.transpose() * push;
   }
 
-  // The index of the first contact that touches R (count() when none does).
-  int first_robot_contact() const noexcept {
+  // The index of the first contact that `is` holds for (count() when none).
+  template <typename Predicate>
+  int first_contact(Predicate is) const noexcept {
     int i = 0;
-    while (i < contacts_.count() && !contacts_[i].involves_robot()) ++i;
-    return i;
-  }
-  // The index of R's first environment contact (count() when it has none).
-  int first_robot_environment_contact() const noexcept {
-    int i = 0;
-    while (i < contacts_.count() && contacts_[i].kind != ContactKind::kRobotEnvironment) ++i;
+    while (i < contacts_.count() && !is(contacts_[i])) ++i;
     return i;
   }
 

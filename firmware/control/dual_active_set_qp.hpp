@@ -171,8 +171,11 @@ class DualActiveSetQp {
     const int j = bound_variable(i);
     return is_upper(i) ? -upper_(j) : lower_(j);
   }
-  bool violated(int i, const VectorN& x, double tolerance) const noexcept {
-    return slack(i, x) / (1.0 + std::abs(bound_value(i))) < -tolerance;
+  // Whether constraint i is in this solve: every row, and the finite bounds.
+  bool present(int i) const noexcept { return !is_bound(i) || std::abs(bound_value(i)) < kInf; }
+  // The slack relative to the bound's size, which the violations are ranked by.
+  double relative_slack(int i, const VectorN& x) const noexcept {
+    return slack(i, x) / (1.0 + std::abs(bound_value(i)));
   }
   // d_ = J^T n_p: for a bound, +-row j of J.
   void normal_times_J(int p) noexcept {
@@ -189,9 +192,7 @@ class DualActiveSetQp {
   int find_key(int key) const noexcept {
     if (key <= kBoundKey) {
       const int i = M + (kBoundKey - key);
-      const int j = bound_variable(i);
-      const double b = is_upper(i) ? upper_(j) : lower_(j);
-      return std::abs(b) < kInf ? i : -1;
+      return present(i) ? i : -1;
     }
     for (int i = 0; i < m_; ++i) {
       if (key_[i] == key) return i;
@@ -204,33 +205,20 @@ class DualActiveSetQp {
   int next_constraint(const VectorN& x, double tolerance, int& warm_next) const noexcept {
     while (warm_next < warm_count_) {
       const int i = find_key(warm_keys_[warm_next++]);
-      if (i >= 0 && !active_flag_[i] && violated(i, x, tolerance)) return i;
+      if (i >= 0 && !active_flag_[i] && relative_slack(i, x) < -tolerance) return i;
     }
     int p = -1;
     double worst = -tolerance;
-    for (int i = 0; i < m_; ++i) {
-      const double s = (N_.col(i).dot(x) - b_(i)) / (1.0 + std::abs(b_(i)));
-      if (s < worst && !active_flag_[i]) {
+    auto consider = [&](int i) {
+      if (active_flag_[i] || !present(i)) return;  // an infinite bound is never violated
+      const double s = relative_slack(i, x);
+      if (s < worst) {
         worst = s;
         p = i;
       }
-    }
-    for (int j = 0; j < N; ++j) {  // an infinite bound is never violated
-      if (lower_(j) > -kInf) {
-        const double below = (x(j) - lower_(j)) / (1.0 + std::abs(lower_(j)));
-        if (below < worst && !active_flag_[M + 2 * j]) {
-          worst = below;
-          p = M + 2 * j;
-        }
-      }
-      if (upper_(j) < kInf) {
-        const double above = (upper_(j) - x(j)) / (1.0 + std::abs(upper_(j)));
-        if (above < worst && !active_flag_[M + 2 * j + 1]) {
-          worst = above;
-          p = M + 2 * j + 1;
-        }
-      }
-    }
+    };
+    for (int i = 0; i < m_; ++i) consider(i);
+    for (int i = M; i < kCount; ++i) consider(i);
     return p;
   }
 

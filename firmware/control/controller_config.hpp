@@ -80,7 +80,9 @@ struct BaseOrientationTask {
   bool enabled = true;
   double weight = 3.0;            // per (rad/s^2)^2, against the momentum rows' N^2 and (N m)^2
   double stiffness_1_s2 = 200.0;  // the equilibrium 1.3 / k: 0.37 degrees
-  double damping_1_s = 28.2843;   // 2 sqrt(stiffness): critical
+
+  // Critical: 2 sqrt(stiffness).
+  double damping_1_s() const noexcept { return 2.0 * std::sqrt(stiffness_1_s2); }
 };
 
 // A joint-space posture task on the torso and legs, a term of the QP on the feet once standing:

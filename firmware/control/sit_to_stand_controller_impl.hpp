@@ -294,7 +294,7 @@ inline void SitToStandController<ModelH, ModelR>::add_base_orientation_task(
   const BaseOrientationTask& g = config_.base_orientation;
   for (int k = 0; k < 2; ++k) {
     const JointsR h = qp_base_H_.row(3 + k).transpose();
-    const double target = -g.stiffness_1_s2 * e.angle_rad(k) - g.damping_1_s * e.rate_rad_s(k);
+    const double target = -g.stiffness_1_s2 * e.angle_rad(k) - g.damping_1_s() * e.rate_rad_s(k);
     const double w = standing_ramp_ * g.weight;
     P.noalias() += w * h * h.transpose();
     q.noalias() += w * (qp_base_a0_(3 + k) - target) * h;

@@ -17,6 +17,7 @@
 
 #include "control/constraint_factor.hpp"
 #include "control/contact_set.hpp"
+#include "control/mass_matrix_inverse.hpp"
 
 namespace pact::firmware {
 
@@ -163,15 +164,15 @@ class CoupledDynamics {
   //
   // With C = Q_R M_R^-1 (rows x DoFs), G2 = -Gamma^-1 C B_R, and the accelerations' map
   // M_R^-1 (B_R + Q_R^T G2) = M_R^-1 B_R - C^T Gamma^-1 C B_R, because M_R is symmetric:
-  // M_R^-1 once, on all its columns (five six-column solves), and no solve through the
-  // contacts' columns. With Gamma = L D L^T and W = L^-1 C, C^T Gamma^-1 C = W^T D^+ W: one
-  // forward substitution on C's rows, and G2 = -L^-T D^+ W B_R one backward, from the
+  // M_R^-1 once, on all its columns (MassMatrixInverse, by its base and joint blocks), and no
+  // solve through the contacts' columns. With Gamma = L D L^T and W = L^-1 C, C^T Gamma^-1 C = W^T
+  // D^+ W: one forward substitution on C's rows, and G2 = -L^-T D^+ W B_R one backward, from the
   // environment contacts' rows on (the scene's are last).
   void robot_torque_maps(RowsBy<kNR>& G2, RowsVector& f_free, Eigen::Matrix<double, kNR, kNR>& H,
                          JointsR& a0, Eigen::Matrix<double, 6, kNR>& H_base,
                          Eigen::Matrix<double, 6, 1>& a0_base) noexcept {
-    Eigen::Matrix<double, kNvR, kNvR> Minv = Eigen::Matrix<double, kNvR, kNvR>::Identity();
-    solve_mass_matrix_in_place(*dR_, Minv);
+    Eigen::Matrix<double, kNvR, kNvR> Minv;
+    MassMatrixInverse<ModelR>::compute(*dR_, Minv);
     // C = Q_R M_R^-1, row by row: a contact's rows of Q_R are nonzero only on the base and its
     // frame's chain (Q_R's columns in qr_columns_), and those of contacts without R are zero,
     // in Q_R and in C. M^-1 is symmetric: its row j is its column j, contiguous.
@@ -202,17 +203,20 @@ class CoupledDynamics {
     factor_.forward_in_place(C, zero_above);  // now W
     RowMajorRowsBy<kNR> G(rows(), kNR);
     G = C.template rightCols<kNR>();
-    // X = M^-1 B_R - W^T D^+ W B_R, a row of W at a time (fixed-size outer products: at these
-    // sizes a general product's packing costs more than its arithmetic).
-    Eigen::Matrix<double, kNvR, kNR> X = Minv.template rightCols<kNR>();
+    // [H_base; H] = M^-1 B_R - W^T D^+ W B_R, a row of W at a time (fixed-size updates: at
+    // these sizes a general product's packing costs more than its arithmetic). W B_R is G, W's
+    // joint columns, so H's part is sum d g g^T: symmetric, made in its lower triangle.
+    H = Minv.template bottomRightCorner<kNR, kNR>();
+    H_base = Minv.template topRightCorner<6, kNR>();
     for (int r = zero_above; r < rows(); ++r) {
       const double d = factor_.pivot_inverse(r);
       if (d == 0.0) continue;
-      const Eigen::Matrix<double, kNvR, 1> w = d * C.row(r).transpose();
-      X.noalias() -= w * G.row(r);
+      const JointsR g = G.row(r).transpose();
+      H.template selfadjointView<Eigen::Lower>().rankUpdate(g, -d);
+      const Eigen::Matrix<double, 6, 1> w = d * C.row(r).template head<6>().transpose();
+      H_base.noalias() -= w * g.transpose();
     }
-    H = X.template bottomRows<kNR>();
-    H_base = X.template topRows<6>();
+    for (int c = 1; c < kNR; ++c) H.col(c).head(c) = H.row(c).head(c).transpose();
     const int first = 6 * first_contact([](const Contact& c) {
                         return c.kind == ContactKind::kRobotEnvironment;
                       });
@@ -484,20 +488,6 @@ class CoupledDynamics {
     dnu.template tail<Model::kNumJoints>() += tau;
     Model::solve_mass_matrix(d, dnu.data());
     dnu -= u;
-  }
-
-  // X <- M_R^-1 X for X's Cols right-hand sides, six per generated solve.
-  template <int Cols>
-  static void solve_mass_matrix_in_place(const typename ModelR::Data& d,
-                                         Eigen::Matrix<double, kNvR, Cols>& X) noexcept {
-    for (int j0 = 0; j0 < Cols; j0 += 6) {
-      const int n = std::min(6, Cols - j0);
-      Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor> block =
-          Eigen::Matrix<double, kNvR, 6, Eigen::RowMajor>::Zero();
-      block.leftCols(n) = X.middleCols(j0, n);
-      ModelR::solve_mass_matrix6(d, block.data());
-      X.middleCols(j0, n) = block.leftCols(n);
-    }
   }
 
   // M^-1 B tau for joint torques tau.

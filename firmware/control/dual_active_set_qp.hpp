@@ -7,11 +7,19 @@
 // compile time: no allocation, and an iteration cap that bounds a tick's cost.
 //
 // The active set is kept as Goldfarb and Idnani do, in J = L^-T Q (G = L L^T) and the upper
-// triangular R of the QR factorization of L^-1 N_A, updated by Givens rotations as constraints
-// enter and leave: O(N^2) an iteration, where refactorizing the active set's Schur complement
-// would be O(q^3) on top. Warm start: rows may carry a key; the constraints active at the last
-// answer are tried first (while violated), which is the order the method may take them in and,
-// from one tick to the next, usually the set it ends with.
+// triangular R of the QR factorization of L^-1 N_A, updated as constraints enter (a Householder
+// reflection) and leave (Givens rotations): O(N^2) an iteration, where refactorizing the active
+// set's Schur complement would be O(q^3) on top.
+//
+// Warm start: rows may carry a key. The solve starts from the last answer's active set (the
+// keyed rows and the bounds of it that this solve has): they enter as equalities at once, and
+// with x the minimizer on them and u its multipliers, the method needs only u >= 0 (dual
+// feasibility) to go on from there. A constraint whose multiplier is negative leaves, most
+// negative first, until u >= 0 (at worst the empty set, the cold start). From one tick to the
+// next the set barely changes, so a solve costs the set's factorization and the few
+// constraints that enter or leave, where a cold start takes an iteration, with a scan of every
+// constraint, for each active one. A solve stopped by its iteration cap stops between
+// additions, at an active set the method went through, and the next solve starts from that.
 //
 // Bounds on the variables (l_j <= x_j <= u_j) are bounds, not rows: a bound's slack is one
 // entry of x, its J^T n is a row of J, and its z . n one entry of z, where a row costs a
@@ -38,6 +46,7 @@ class DualActiveSetQp {
     Status status = Status::kOptimal;
     int iterations = 0;
     int active = 0;  // constraints active at the answer
+    int warm = 0;    // of the last answer's active set, those it started from
   };
 
   // The constraints of the next solve: clear(), then add() each row (at most M). A key (>= 0)
@@ -64,8 +73,12 @@ class DualActiveSetQp {
   // Forgets the last answer's active set (when the problem changes its meaning).
   void forget_warm_start() noexcept { warm_count_ = 0; }
 
-  // G symmetric positive definite. On kInfeasible or kIterationLimit x is the last iterate
-  // (dual feasible, the constraints not yet satisfied as well as possible).
+  // G symmetric positive definite. An iteration adds one constraint, with the partial steps
+  // that drop others on the way (at most N): the work of a solve is bounded by
+  // max_iterations (N + 1) updates of the factorization. On kInfeasible or kIterationLimit x
+  // is the last iterate (dual feasible, the constraints not yet satisfied as well as
+  // possible); a cut one stops between additions, at an active set the method went through,
+  // which the next solve starts from.
   Result solve(const MatrixN& G, const VectorN& g, VectorN& x, int max_iterations = 200,
                double tolerance = 1e-9) noexcept {
     Result res;
@@ -75,17 +88,18 @@ class DualActiveSetQp {
       return res;
     }
     x = -llt_.solve(g);
-    // J = L^-T: solve L^T J = I.
-    J_.setIdentity();
-    llt_.matrixU().solveInPlace(J_);
+    inverse_transpose_of_factor();
     q_ = 0;
     active_flag_.fill(false);
-    int warm_next = 0;
+    if (warm_count_ > 0) res.warm = start_from_last_active_set(g, x);
     auto finish = [&](Status st, int it) {
       res.status = st;
       res.iterations = it;
       res.active = q_;
-      if (st == Status::kOptimal) {
+      // A solve cut between additions leaves an active set the method went through: the next
+      // solve starts from it, so a problem that needs more iterations than the cap is solved
+      // over a few solves, each adding max_iterations constraints.
+      if (st == Status::kOptimal || st == Status::kIterationLimit) {
         warm_count_ = 0;
         for (int k = 0; k < q_; ++k) {
           const int key = key_of(active_[k]);
@@ -94,13 +108,14 @@ class DualActiveSetQp {
       }
       return res;
     };
-    for (int it = 0; it < max_iterations; ++it) {
-      const int p = next_constraint(x, tolerance, warm_next);
+    for (int it = 0;; ++it) {
+      const int p = next_constraint(x, tolerance);
       if (p < 0) return finish(Status::kOptimal, it);
+      if (it >= max_iterations) return finish(Status::kIterationLimit, it);
       double u_p = 0.0;  // the added constraint's multiplier
-      // Step toward satisfying p, dropping blocking constraints, until p becomes active.
-      for (;; ++it) {
-        if (it >= max_iterations) return finish(Status::kIterationLimit, it);
+      // Step toward satisfying p, dropping blocking constraints, until p becomes active: each
+      // partial step drops one, so at most q + 1 steps.
+      for (;;) {
         // d = J^T n_p; z = J2 d2 (the primal direction in the active set's null space) and
         // r = R^-1 d1 (the multipliers' change).
         normal_times_J(p);
@@ -137,7 +152,6 @@ class DualActiveSetQp {
         remove(drop);
       }
     }
-    return finish(Status::kIterationLimit, max_iterations);
   }
 
  private:
@@ -200,13 +214,68 @@ class DualActiveSetQp {
     return -1;
   }
 
-  // The next constraint to add: the last answer's active ones first, while violated, then the
-  // most violated one (relative to its bound's size); -1 when none is violated.
-  int next_constraint(const VectorN& x, double tolerance, int& warm_next) const noexcept {
-    while (warm_next < warm_count_) {
-      const int i = find_key(warm_keys_[warm_next++]);
-      if (i >= 0 && !active_flag_[i] && relative_slack(i, x) < -tolerance) return i;
+  // J = L^-T (G = L L^T), upper triangular: row j of J is column j of L^-1, which solving
+  // L y = e_j gives from entry j down, each step an update along one contiguous column of L
+  // (a sixth of the products of a general triangular solve on the identity).
+  void inverse_transpose_of_factor() noexcept {
+    const MatrixN& L = llt_.matrixLLT();  // L in the lower triangle
+    J_.setZero();
+    for (int j = 0; j < N; ++j) {
+      VectorN y = VectorN::Zero();
+      y(j) = 1.0;
+      for (int k = j; k < N; ++k) {
+        y(k) /= L(k, k);
+        const int below = N - 1 - k;
+        if (below > 0) y.tail(below) -= y(k) * L.col(k).tail(below);
+      }
+      J_.row(j).tail(N - j) = y.tail(N - j).transpose();
     }
+  }
+
+  // The warm start: the last answer's active constraints that this solve has enter as
+  // equalities, then x and u are the minimizer and multipliers on them. In J's coordinates
+  // (x = J y, where the objective is 1/2 |y|^2 + (J^T g) . y and the active normals are
+  // [R; 0]): y1 = R^-T b_A, y2 = -J2^T g, and R u = y1 + J1^T g. While some u < 0 the most
+  // negative leaves. Returns how many it kept.
+  int start_from_last_active_set(const VectorN& g, VectorN& x) noexcept {
+    for (int w = 0; w < warm_count_; ++w) {
+      const int i = find_key(warm_keys_[w]);
+      if (i < 0 || active_flag_[i]) continue;
+      normal_times_J(i);
+      append(i, 0.0);  // dependent on the ones before: it stays out
+    }
+    while (q_ > 0) {
+      const VectorN Jg = J_.transpose() * g;  // anew after a removal, which turns J's columns
+      VectorN y;
+      for (int a = 0; a < q_; ++a) {  // R^T y1 = b_A, forward
+        double v = bound_value(active_[a]);
+        for (int b = 0; b < a; ++b) v -= R_(b, a) * y(b);
+        y(a) = v / R_(a, a);
+      }
+      int most_negative = -1;
+      double lowest = 0.0;
+      for (int a = q_ - 1; a >= 0; --a) {  // R u = y1 + J1^T g, backward
+        double v = y(a) + Jg(a);
+        for (int b = a + 1; b < q_; ++b) v -= R_(a, b) * u_(b);
+        u_(a) = v / R_(a, a);
+        if (u_(a) < lowest) {
+          lowest = u_(a);
+          most_negative = a;
+        }
+      }
+      if (most_negative < 0) {
+        y.tail(N - q_) = -Jg.tail(N - q_);
+        x.noalias() = J_ * y;
+        return q_;
+      }
+      remove(most_negative);
+    }
+    return 0;  // x is still the unconstrained minimizer
+  }
+
+  // The next constraint to add: the most violated one (relative to its bound's size); -1 when
+  // none is violated.
+  int next_constraint(const VectorN& x, double tolerance) const noexcept {
     int p = -1;
     double worst = -tolerance;
     auto consider = [&](int i) {
@@ -313,7 +382,7 @@ class DualActiveSetQp {
   std::array<int, N> active_{};
   VectorN u_ = VectorN::Zero();  // the active constraints' multipliers
   int q_ = 0;
-  std::array<int, N> warm_keys_{};  // keys active at the last optimal answer
+  std::array<int, N> warm_keys_{};  // keys active at the last answer (optimal or cut by the cap)
   int warm_count_ = 0;
 };
 

@@ -243,8 +243,10 @@ inline void SitToStandController<ModelH, ModelR>::solve_on_feet(const Sensors& s
     w_posture(j) = lambda * lambda / std::max(weight_inv(j), 1e-6);
     if (standing_ && arm_joint_[j]) w_posture(j) *= config_.standing_arm_posture_weight;
   }
-  Eigen::Matrix<double, kNR, kNR> P;
-  P.noalias() = D.transpose() * D;
+  // The cost's Hessian in its lower triangle only, which is all the QP's Cholesky reads: every
+  // term is a sum of w h h^T, so each is a symmetric rank update there.
+  Eigen::Matrix<double, kNR, kNR> P = Eigen::Matrix<double, kNR, kNR>::Zero();
+  P.template selfadjointView<Eigen::Lower>().rankUpdate(D.transpose());
   P.diagonal() += w_posture;
   JointsR q;
   q.noalias() = D.transpose() * terms_.bracket;
@@ -296,7 +298,7 @@ inline void SitToStandController<ModelH, ModelR>::add_base_orientation_task(
     const JointsR h = qp_base_H_.row(3 + k).transpose();
     const double target = -g.stiffness_1_s2 * e.angle_rad(k) - g.damping_1_s() * e.rate_rad_s(k);
     const double w = standing_ramp_ * g.weight;
-    P.noalias() += w * h * h.transpose();
+    P.template selfadjointView<Eigen::Lower>().rankUpdate(h, w);
     q.noalias() += w * (qp_base_a0_(3 + k) - target) * h;
   }
 }
@@ -314,7 +316,7 @@ inline void SitToStandController<ModelH, ModelR>::add_standing_posture_task(
     const double k = g.stiffness_1_s2_for(inertia);
     const double target = k * (posture(j) - x.position_rad) - 2.0 * std::sqrt(k) * x.velocity_rad_s;
     const JointsR h = qp_H_.row(j).transpose();
-    P.noalias() += w * h * h.transpose();
+    P.template selfadjointView<Eigen::Lower>().rankUpdate(h, w);
     q.noalias() += w * (qp_a0_(j) - target) * h;
   }
 }
@@ -705,6 +707,7 @@ inline void SitToStandController<ModelH, ModelR>::fill_status(const Sensors& s, 
   st.dV_sent = dV_sent_;
   st.qp_iterations = qp_result_.iterations;
   st.qp_active_constraints = qp_result_.active;
+  st.qp_warm_constraints = qp_result_.warm;
   st.qp_optimal = qp_ran_ && qp_result_.status == Qp::Status::kOptimal;
   st.qp_solve_time_s = 1e-9 * static_cast<double>(qp_solve_ns_);
   for (int k = 0; k < 6; ++k) {

@@ -70,10 +70,11 @@ struct TickStatus {
   std::array<double, kStatusMaxJoints> torque_command_Nm{};
   std::uint32_t transitions = 0;  // count so far
   // The QP on the feet this tick (zero when it did not run): its iterations, the constraints
-  // active at its answer, and whether that answer was optimal (else the last optimal torque
-  // was held).
+  // active at its answer and those of the last tick's it began from, and whether that answer
+  // was optimal (else the last optimal torque was held).
   int qp_iterations = 0;
   int qp_active_constraints = 0;
+  int qp_warm_constraints = 0;
   bool qp_optimal = false;
   // The QP's solve on the clock given to SitToStandController::time_solves_on (0 without one).
   double qp_solve_time_s = 0.0;

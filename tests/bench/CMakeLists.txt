@@ -11,6 +11,11 @@ add_executable(bench_tick tick_bench.cpp)
 target_include_directories(bench_tick PRIVATE ../support)
 target_link_libraries(bench_tick PRIVATE pact_firmware benchmark::benchmark Threads::Threads
   pact_warnings)
+# The standing tick at the closed loop's operating point needs the simulated plant.
+if(TARGET pact_sit_to_stand_run)
+  target_link_libraries(bench_tick PRIVATE pact_sit_to_stand_run)
+  target_compile_definitions(bench_tick PRIVATE PACT_BENCH_CLOSED_LOOP)
+endif()
 
 # The script that writes docs/benchmarks.md's tables from the programs' JSON, on fixed inputs.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -90,9 +90,12 @@ class BenchTablesTest(unittest.TestCase):
         seated = rows["`controller_tick` (seated)"]
         self.assertEqual(seated[1:8], ["25.1", "24.8-26.0", "24.0", "57.0", "120", "-", "5.9x"])
         self.assertEqual(seated[8], "<= 20 us: **missed**")
-        standing = rows["`controller_tick_standing`"]
+        standing = rows["`controller_tick_standing` (synthetic)"]
         self.assertEqual(standing[1:8], ["29.0", "28.5-30.5", "27.5", "65.0", "140", "0", "-"])
         self.assertEqual(standing[8], "<= 30 us, p99.9 <= 60 us: **missed** (p99.9)")
+        closed_loop = rows["`controller_tick_standing_closed_loop` (the demo's)"]
+        self.assertEqual(closed_loop[1:3], ["26.1", "25.6-27.4"])
+        self.assertEqual(closed_loop[8], "<= 30 us, p99.9 <= 60 us: **missed** (p99.9)")
         naive = rows["`naive_dense`"]
         self.assertEqual(naive[1:3], ["148", "146-150"])
         self.assertEqual(naive[7], "baseline")

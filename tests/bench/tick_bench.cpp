@@ -1,7 +1,9 @@
-// The full controller tick for two 23-joint agents with 6 active 6-D contacts (36 constraint
-// rows), against the same computation done naively with dense Eigen on the composite system
-// (58 x 58 LDLT, explicit G1 G2 G3, a dense pseudo-inverse and null-space projector) in the
-// same process. Also the controller's static memory and the stack one tick uses.
+// The full controller tick for two 23-joint agents: seated (8 contacts, 48 constraint rows),
+// against the same computation done naively with dense Eigen on the composite system (58 x 58
+// LDLT, explicit G1 G2 G3, a dense pseudo-inverse and null-space projector) in the same
+// process; standing (6 contacts, 36 rows, the QP on the feet) in a synthetic state and where
+// the demo's closed loop stands. Also the controller's static memory and the stack one tick
+// uses.
 //   tools/pact bench
 #include <benchmark/benchmark.h>
 #include <pthread.h>
@@ -20,6 +22,10 @@
 #include "onto_the_feet.hpp"
 #include "pact_icub_algorithms.hpp"
 #include "seated_sensor_frame.hpp"
+#ifdef PACT_BENCH_CLOSED_LOOP
+#include "sim_experiment.hpp"
+#include "sit_to_stand_run.hpp"
+#endif
 
 namespace {
 
@@ -146,7 +152,15 @@ void controller_tick_standing(benchmark::State& state) {
   static StandingFixture f;
   const std::uint64_t failures_before = f.controller->qp_failures();
   const int k_before = f.k;
-  timed(state, [&] { f.tick(); });
+  double iterations = 0.0, active = 0.0;
+  timed(state, [&] {
+    f.tick();
+    iterations += f.status.qp_iterations;
+    active += f.status.qp_active_constraints;
+  });
+  const double ticks = std::max(1, f.k - k_before);
+  state.counters["qp_iterations"] = iterations / ticks;
+  state.counters["qp_active"] = active / ticks;
   state.counters["qp_failed_pct"] =
       100.0 * static_cast<double>(f.controller->qp_failures() - failures_before) /
       std::max(1, f.k - k_before);
@@ -154,6 +168,68 @@ void controller_tick_standing(benchmark::State& state) {
   if (f.status.state != pact::firmware::SitToStandState::kLift) state.SkipWithError("not up");
 }
 BENCHMARK(controller_tick_standing)->Repetitions(5)->DisplayAggregatesOnly(true)->MinTime(1.0);
+
+#ifdef PACT_BENCH_CLOSED_LOOP
+// The tick standing where the demo's closed loop stands: the demo's run on the converged plant
+// (its default options) to 10 s, every frame the controller read logged. A fresh controller of
+// the same configuration replays them (the tick is deterministic: it goes through the run's
+// states and ends where the run did), then ticks on the run's last 2 s of frames over and
+// over, their time going on. The synthetic state above is a hard case for the QP (17
+// constraints active); this is its operating point (about 4).
+struct ClosedLoopStandingFixture {
+  ClosedLoopStandingFixture() {
+    pact::demo::RunOptions o;
+    o.duration_s = 10.0;
+    o.keep_records = false;
+    o.controller_inputs = &frames;
+    pact::demo::run_sit_to_stand(o);
+    controller =
+        std::make_unique<Controller>(pact::demo::make_sim_experiment(o.experiment).controller);
+    if (frames.empty() || !controller->init(frames.front())) return;
+    for (const Controller::Sensors& s : frames) controller->tick(s, commands, status);
+    time_s = frames.back().time_s;
+    next = frames.size() - kLoop;
+  }
+  void tick() {
+    Controller::Sensors& s = frames[next];
+    time_s += 0.001;
+    s.time_s = time_s;
+    controller->tick(s, commands, status);
+    if (++next == frames.size()) next = frames.size() - kLoop;
+  }
+  static constexpr std::size_t kLoop = 2000;
+  std::vector<Controller::Sensors> frames;
+  std::unique_ptr<Controller> controller;
+  Controller::Commands commands;
+  pact::firmware::TickStatus status;
+  double time_s = 0.0;
+  std::size_t next = 0;
+};
+
+void controller_tick_standing_closed_loop(benchmark::State& state) {
+  static ClosedLoopStandingFixture f;
+  if (f.frames.size() < 2 * ClosedLoopStandingFixture::kLoop) {
+    state.SkipWithError("the closed-loop run did not start");
+    return;
+  }
+  double iterations = 0.0, active = 0.0;
+  long ticks = 0;
+  timed(state, [&] {
+    f.tick();
+    iterations += f.status.qp_iterations;
+    active += f.status.qp_active_constraints;
+    ++ticks;
+  });
+  state.counters["qp_iterations"] = iterations / static_cast<double>(std::max(1L, ticks));
+  state.counters["qp_active"] = active / static_cast<double>(std::max(1L, ticks));
+  if (f.status.faults != 0) state.SkipWithError("controller faulted");
+  if (f.status.state != pact::firmware::SitToStandState::kLift) state.SkipWithError("not up");
+}
+BENCHMARK(controller_tick_standing_closed_loop)
+    ->Repetitions(5)
+    ->DisplayAggregatesOnly(true)
+    ->MinTime(1.0);
+#endif
 
 void naive_dense(benchmark::State& state) {
   Fixture& f = fixture();

@@ -403,7 +403,8 @@ class SteppingClock final : public pact::hal::Clock {
 
 // The status carries what the tick did: b_H, the partner's share of the momentum rate, as the
 // coupled model gives it for the partner's measured torques, and the QP's solve time on the
-// clock it was given, on the feet only (seated there is no QP), with its iterations.
+// clock it was given, on the feet only (seated there is no QP), with its iterations and the
+// constraints its warm start began from.
 TEST(ControllerTickQp, TheStatusCarriesThePartnersShareAndTheQpsSolve) {
   auto controller = std::make_unique<Controller>(pact::firmware::ControllerConfig{});
   SteppingClock clock;
@@ -432,20 +433,26 @@ TEST(ControllerTickQp, TheStatusCarriesThePartnersShareAndTheQpsSolve) {
   };
   expect_partner_share(next);
   int on_feet = 0;
+  int iterated = 0, warm = 0;
   run_onto_the_feet(*controller, cmd, status, [&] {
     EXPECT_DOUBLE_EQ(status.qp_solve_time_s, 1e-6);
-    EXPECT_GT(status.qp_iterations, 0);
+    iterated += status.qp_iterations > 0;
+    warm += status.qp_warm_constraints > 0;
     ++on_feet;
   });
   EXPECT_GT(on_feet, 100);
+  EXPECT_GT(iterated, 0) << "constraints entered the active set";
+  EXPECT_GT(warm, on_feet / 2) << "most solves started from the last active set";
 }
 
 // An unfinished QP's last iterate can lie far outside every bound; the controller holds the
-// last optimal torque instead. With the iteration cap cut, some solves on the feet finish and
-// some do not: each tick whose solve failed repeats the tick before's command exactly.
+// last optimal torque instead. With the iteration cap at one, a warm-started solve finishes
+// when at most one constraint has to enter; every 25 ticks the partner's torques switch sign,
+// which moves several at once, and that tick's solve is cut. Each tick whose solve failed
+// repeats the tick before's command exactly.
 TEST(ControllerTickQp, AFailedSolveHoldsTheLastOptimalTorque) {
   pact::firmware::ControllerConfig config;
-  config.qp.max_iterations = 5;  // some solves on the feet finish, some fail
+  config.qp.max_iterations = 1;
   auto controller = std::make_unique<Controller>(config);
   ASSERT_TRUE(controller->init(seated_frame(0.0)));
   Commands cmd;
@@ -454,7 +461,15 @@ TEST(ControllerTickQp, AFailedSolveHoldsTheLastOptimalTorque) {
   std::uint64_t failures = 0;
   int held = 0, solved = 0;
   bool have_previous = false;
-  const int checked = run_onto_the_feet(*controller, cmd, status, [&] {
+  for (int k = 1; k <= 5000; ++k) {
+    const bool on_feet = status.state >= pact::firmware::SitToStandState::kTransferToFeet;
+    Sensors s = pact::test::onto_the_feet_frame<Model>(*controller, status, k, 10.0);
+    const double sign = (k / 25) % 2 == 0 ? 1.0 : -1.0;
+    for (int j = 0; j < Model::kNumJoints; ++j)
+      s.partner.joints[j].torque_Nm = sign * 4.0 * static_cast<double>(j % 3 - 1);
+    controller->tick(s, cmd, status);
+    ASSERT_EQ(status.faults, 0u) << "tick " << k;
+    if (!on_feet || status.state < pact::firmware::SitToStandState::kTransferToFeet) continue;
     const bool failed = controller->qp_failures() > failures;
     failures = controller->qp_failures();
     if (failed && have_previous) {
@@ -465,8 +480,7 @@ TEST(ControllerTickQp, AFailedSolveHoldsTheLastOptimalTorque) {
     if (!failed) ++solved;
     have_previous = !failed || have_previous;
     for (int j = 0; j < Model::kNumJoints; ++j) previous[j] = cmd.joints[j].setpoint;
-  });
-  ASSERT_GE(checked, 0) << "a fault on the way onto the feet";
+  }
   EXPECT_GT(held, 0) << "no solve failed: the cap is not low enough to test the hold";
   EXPECT_GT(solved, 0) << "no solve finished";
 }

@@ -113,9 +113,10 @@ TEST(DualActiveSetQp, RandomBadlyConditionedProblemsMeetTheKktConditions) {
   }
 }
 
-// The next tick's problem is this one's, a little moved: the last active set, tried first, is
-// the answer's or close to it. The same answer as a cold solve, in fewer iterations.
-TEST(DualActiveSetQp, AWarmStartTriesTheLastActiveSetFirst) {
+// The next tick's problem is this one's, a little moved: the solve starts from the last active
+// set, which is the answer's or close to it. The same answer as a cold solve, in fewer
+// iterations.
+TEST(DualActiveSetQp, AWarmStartBeginsFromTheLastActiveSet) {
   std::mt19937 rng(5);
   int warm_total = 0, cold_total = 0;
   for (int trial = 0; trial < 20; ++trial) {
@@ -134,6 +135,83 @@ TEST(DualActiveSetQp, AWarmStartTriesTheLastActiveSetFirst) {
     expect_kkt(p, x_warm, 1e-7);
   }
   EXPECT_LT(warm_total, cold_total) << "warm " << warm_total << " cold " << cold_total;
+}
+
+// The same problem again: the last active set is its answer, so the warm solve starts there
+// and has nothing left to do, where a cold one takes an iteration for each active constraint.
+TEST(DualActiveSetQp, AWarmStartOnTheSameProblemTakesNoIteration) {
+  std::mt19937 rng(17);
+  const int rows = 40;
+  const Problem p = random_problem(rng, rows);
+  Qp qp;
+  qp.clear();
+  for (int i = 0; i < rows; ++i) ASSERT_TRUE(qp.add(p.N.col(i), p.b(i), i));
+  VectorN x_cold, x_warm;
+  const auto cold = qp.solve(p.G, p.g, x_cold, 500);
+  ASSERT_EQ(cold.status, Qp::Status::kOptimal);
+  ASSERT_GT(cold.active, 3);
+  const auto warm = qp.solve(p.G, p.g, x_warm, 500);
+  ASSERT_EQ(warm.status, Qp::Status::kOptimal);
+  EXPECT_EQ(warm.warm, cold.active);
+  EXPECT_EQ(warm.iterations, 0);
+  EXPECT_EQ(warm.active, cold.active);
+  EXPECT_LT((x_warm - x_cold).norm(), 1e-9 * (1.0 + x_cold.norm()));
+}
+
+// When the gradient turns so that the unconstrained minimizer (here x = 0) lies inside every
+// constraint, the last active set's multipliers go negative: started from that set as it is,
+// the method would stop at once on a point that is feasible but not optimal. Every one of them
+// has to leave, and the answer is x = 0 with nothing active.
+TEST(DualActiveSetQp, AWarmStartDropsTheConstraintsWhoseMultipliersTurnNegative) {
+  std::mt19937 rng(19);
+  const int rows = 40;
+  Problem p = random_problem(rng, rows);
+  Qp qp;
+  qp.clear();
+  for (int i = 0; i < rows; ++i) ASSERT_TRUE(qp.add(p.N.col(i), p.b(i), i));
+  VectorN x;
+  ASSERT_EQ(qp.solve(p.G, p.g, x, 500).status, Qp::Status::kOptimal);
+  ASSERT_GT(qp.solve(p.G, p.g, x, 500).warm, 3);
+  p.g.setZero();
+  const auto r = qp.solve(p.G, p.g, x, 500);
+  ASSERT_EQ(r.status, Qp::Status::kOptimal);
+  EXPECT_EQ(r.warm, 0);
+  EXPECT_EQ(r.active, 0);
+  EXPECT_LT(x.norm(), 1e-9);
+}
+
+// A solve cut by its iteration cap leaves its active set for the next: solved again and again
+// with a cap of two, the problem reaches the cold solve's answer after about half as many
+// solves as that one took iterations, each reported unfinished until then.
+TEST(DualActiveSetQp, ASolveCutByTheCapGoesOnFromWhereItStopped) {
+  std::mt19937 rng(29);
+  const int rows = 40;
+  const Problem p = random_problem(rng, rows);
+  auto load = [&](Qp& qp) {
+    qp.clear();
+    for (int i = 0; i < rows; ++i) ASSERT_TRUE(qp.add(p.N.col(i), p.b(i), i));
+  };
+  Qp cold;
+  load(cold);
+  VectorN x_cold, x;
+  const auto reference = cold.solve(p.G, p.g, x_cold, 500);
+  ASSERT_EQ(reference.status, Qp::Status::kOptimal);
+  ASSERT_GT(reference.iterations, 6);
+  Qp capped;
+  int solves = 0;
+  Qp::Result r;
+  do {
+    load(capped);
+    r = capped.solve(p.G, p.g, x, 2);
+    ++solves;
+    if (r.status != Qp::Status::kOptimal) {
+      EXPECT_EQ(r.status, Qp::Status::kIterationLimit);
+    }
+  } while (r.status != Qp::Status::kOptimal && solves < reference.iterations);
+  ASSERT_EQ(r.status, Qp::Status::kOptimal);
+  EXPECT_GT(solves, 1);
+  EXPECT_LT(solves, reference.iterations);
+  EXPECT_LT((x - x_cold).norm(), 1e-7 * (1.0 + x_cold.norm()));
 }
 
 // Bounds on the variables are bounds (set_bounds), not rows: the same answer as the same bounds

@@ -70,11 +70,15 @@ TABLES = {
             Row("controller_tick", "`controller_tick` (seated)", "naive_dense",
                 [("median", 20e3)]),
             # naive_dense is the seated tick's chain: no baseline for the standing one.
-            Row("controller_tick_standing", "`controller_tick_standing`",
+            Row("controller_tick_standing", "`controller_tick_standing` (synthetic)",
+                targets=[("median", 30e3), ("p99.9_us", 60.0)]),
+            Row("controller_tick_standing_closed_loop",
+                "`controller_tick_standing_closed_loop` (the demo's)",
                 targets=[("median", 30e3), ("p99.9_us", 60.0)]),
             Row("naive_dense", "`naive_dense`"),
         ],
-        counters=["p50_us", "p99.9_us", "max_us", "qp_failed_pct"],
+        counters=["p50_us", "p99.9_us", "max_us", "qp_failed_pct", "qp_active",
+                  "qp_iterations"],
         target_header="target (issue 23)",
     ),
 }

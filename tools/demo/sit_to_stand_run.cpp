@@ -252,6 +252,7 @@ RunSummary run_sit_to_stand(const RunOptions& o) {
     driver.command(sensors->partner, sensors->time_s, partner_cmd);
     backend.write_partner(partner_cmd);
     if (!ready) controller->raise_fault(firmware::kFaultNotInitialized);
+    if (o.controller_inputs != nullptr) o.controller_inputs->push_back(*sensors);
     const auto tick_start = std::chrono::steady_clock::now();
     controller->tick(*sensors, robot_cmd, status);
     const double tick_us =

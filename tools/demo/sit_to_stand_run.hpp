@@ -10,7 +10,9 @@
 
 #include "control/partner_aware_law.hpp"
 #include "model_check.hpp"
+#include "pact/hal/sensor_frame.hpp"
 #include "pact/sim/plant.hpp"
+#include "pact_icub_algorithms.hpp"
 #include "partner/partner_driver.hpp"
 #include "sim_experiment.hpp"
 
@@ -33,6 +35,10 @@ struct RunOptions {
   bool progress = false;              // a progress line on stderr
   ReplayLog* replay_log = nullptr;    // if given, filled for replays
   ModelCheck* model_check = nullptr;  // if given, the coupled model against the plant per tick
+  // If given, filled with every tick's frame as the robot's controller read it: replayed into a
+  // fresh controller of the experiment's configuration, they repeat the run's ticks.
+  std::vector<hal::SensorFrame<model::pact_icub::kNumJoints, model::pact_icub::kNumJoints>>*
+      controller_inputs = nullptr;
 };
 
 // One tick, as logged and plotted.

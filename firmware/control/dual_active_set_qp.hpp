@@ -18,8 +18,10 @@
 // negative first, until u >= 0 (at worst the empty set, the cold start). From one tick to the
 // next the set barely changes, so a solve costs the set's factorization and the few
 // constraints that enter or leave, where a cold start takes an iteration, with a scan of every
-// constraint, for each active one. A solve stopped by its iteration cap stops between
-// additions, at an active set the method went through, and the next solve starts from that.
+// constraint, for each active one; and when the set is still the answer, the solve sees that
+// from L^-1 N_A alone, before J (optimal_on_last_active_set). A solve stopped by its iteration cap
+// stops between additions, at an active set the method went through, and the next solve starts from
+// that.
 //
 // Bounds on the variables (l_j <= x_j <= u_j) are bounds, not rows: a bound's slack is one
 // entry of x, its J^T n is a row of J, and its z . n one entry of z, where a row costs a
@@ -88,10 +90,8 @@ class DualActiveSetQp {
       return res;
     }
     x = -llt_.solve(g);
-    inverse_transpose_of_factor();
     q_ = 0;
     active_flag_.fill(false);
-    if (warm_count_ > 0) res.warm = start_from_last_active_set(g, x);
     auto finish = [&](Status st, int it) {
       res.status = st;
       res.iterations = it;
@@ -108,6 +108,12 @@ class DualActiveSetQp {
       }
       return res;
     };
+    if (warm_count_ > 0 && optimal_on_last_active_set(g, x, tolerance)) {
+      res.warm = q_;
+      return finish(Status::kOptimal, 0);
+    }
+    inverse_transpose_of_factor();
+    if (warm_count_ > 0) res.warm = start_from_last_active_set(g, x);
     for (int it = 0;; ++it) {
       const int p = next_constraint(x, tolerance);
       if (p < 0) return finish(Status::kOptimal, it);
@@ -187,10 +193,6 @@ class DualActiveSetQp {
   }
   // Whether constraint i is in this solve: every row, and the finite bounds.
   bool present(int i) const noexcept { return !is_bound(i) || std::abs(bound_value(i)) < kInf; }
-  // The slack relative to the bound's size, which the violations are ranked by.
-  double relative_slack(int i, const VectorN& x) const noexcept {
-    return slack(i, x) / (1.0 + std::abs(bound_value(i)));
-  }
   // d_ = J^T n_p: for a bound, +-row j of J.
   void normal_times_J(int p) noexcept {
     if (!is_bound(p)) {
@@ -230,6 +232,58 @@ class DualActiveSetQp {
       }
       J_.row(j).tail(N - j) = y.tail(N - j).transpose();
     }
+  }
+
+  // The warm start's first try, before J: if the last answer's active set (those of it this
+  // solve has) is this problem's too, the minimizer with them as equalities meets every other
+  // constraint and its multipliers are >= 0, which the KKT conditions make the optimum. With
+  // V = L^-1 N_A: V^T V u = b_A + V^T L^-1 g and x = L^-T (V u - L^-1 g). V^T V = R^T R, R the
+  // method's own factor of the set, so a pivot at the method's floor is a dependent
+  // constraint. Then, or with a negative multiplier or a violated constraint, false: the solve
+  // goes the method's way, which drops and adds. On the feet this holds on almost every tick,
+  // and such a tick forms neither J nor a reflection.
+  bool optimal_on_last_active_set(const VectorN& g, VectorN& x, double tolerance) noexcept {
+    int q = 0;
+    for (int w = 0; w < warm_count_; ++w) {
+      const int i = find_key(warm_keys_[w]);
+      if (i < 0 || active_flag_[i]) continue;
+      V_.col(q) = normal(i);
+      active_[q++] = i;
+      active_flag_[i] = true;
+    }
+    auto reject = [&] {
+      for (int k = 0; k < q; ++k) active_flag_[active_[k]] = false;
+      return false;
+    };
+    if (q == 0) return false;
+    const auto L = llt_.matrixL();
+    L.solveInPlace(V_.leftCols(q));
+    VectorN Lg = g;
+    L.solveInPlace(Lg);
+    SmallMatrix S(q, q);
+    S.noalias() = V_.leftCols(q).transpose() * V_.leftCols(q);
+    small_llt_.compute(S);
+    if (small_llt_.info() != Eigen::Success) return reject();
+    for (int a = 0; a < q; ++a) {
+      if (small_llt_.matrixLLT()(a, a) <= kZero * (1.0 + V_.col(a).norm())) return reject();
+    }
+    SmallVector u(q);
+    for (int a = 0; a < q; ++a) u(a) = bound_value(active_[a]);
+    u.noalias() += V_.leftCols(q).transpose() * Lg;
+    small_llt_.solveInPlace(u);
+    if (u.minCoeff() < 0.0) return reject();
+    VectorN y = -Lg;
+    y.noalias() += V_.leftCols(q) * u;
+    llt_.matrixU().solveInPlace(y);
+    if (next_constraint(y, tolerance) >= 0) return reject();
+    x = y;
+    u_.head(q) = u;
+    q_ = q;
+    return true;
+  }
+  VectorN normal(int i) const noexcept {
+    if (!is_bound(i)) return N_.col(i);
+    return (is_upper(i) ? -1.0 : 1.0) * VectorN::Unit(bound_variable(i));
   }
 
   // The warm start: the last answer's active constraints that this solve has enter as
@@ -273,21 +327,28 @@ class DualActiveSetQp {
     return 0;  // x is still the unconstrained minimizer
   }
 
-  // The next constraint to add: the most violated one (relative to its bound's size); -1 when
-  // none is violated.
+  // The next constraint to add: the most violated one (by its slack relative to its bound's
+  // size); -1 when none is violated. The rows' n . x all at once, one product with N^T, where
+  // a dot product a row ran its own short loop.
   int next_constraint(const VectorN& x, double tolerance) const noexcept {
     int p = -1;
     double worst = -tolerance;
-    auto consider = [&](int i) {
-      if (active_flag_[i] || !present(i)) return;  // an infinite bound is never violated
-      const double s = relative_slack(i, x);
+    auto consider = [&](int i, double slack) {
+      const double s = slack / (1.0 + std::abs(bound_value(i)));
       if (s < worst) {
         worst = s;
         p = i;
       }
     };
-    for (int i = 0; i < m_; ++i) consider(i);
-    for (int i = M; i < kCount; ++i) consider(i);
+    Eigen::Matrix<double, M, 1> nx;
+    nx.head(m_).noalias() = N_.leftCols(m_).transpose() * x;
+    for (int i = 0; i < m_; ++i) {
+      if (!active_flag_[i]) consider(i, nx(i) - b_(i));
+    }
+    for (int i = M; i < kCount; ++i) {
+      // an infinite bound is never violated
+      if (!active_flag_[i] && present(i)) consider(i, slack(i, x));
+    }
     return p;
   }
 
@@ -376,6 +437,11 @@ class DualActiveSetQp {
   VectorN upper_ = VectorN::Constant(kInf);
   std::array<bool, kCount> active_flag_{};
   Eigen::LLT<MatrixN> llt_;
+  // The warm start's first try (optimal_on_last_active_set): L^-1 N_A, and V^T V's factor.
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>;
+  MatrixN V_;
+  Eigen::LLT<SmallMatrix> small_llt_;
   MatrixN J_;                    // L^-T Q
   MatrixN R_ = MatrixN::Zero();  // upper triangular, q x q in use
   VectorN d_;                    // J^T n of the constraint being added

@@ -165,9 +165,9 @@ class CoupledDynamics {
   // With C = Q_R M_R^-1 (rows x DoFs), G2 = -Gamma^-1 C B_R, and the accelerations' map
   // M_R^-1 (B_R + Q_R^T G2) = M_R^-1 B_R - C^T Gamma^-1 C B_R, because M_R is symmetric:
   // M_R^-1 once, on all its columns (MassMatrixInverse, by its base and joint blocks), and no
-  // solve through the contacts' columns. With Gamma = L D L^T and W = L^-1 C, C^T Gamma^-1 C = W^T
-  // D^+ W: one forward substitution on C's rows, and G2 = -L^-T D^+ W B_R one backward, from the
-  // environment contacts' rows on (the scene's are last).
+  // solve through the contacts' columns. With Gamma = L D L^T and W = L^-1 C,
+  // C^T Gamma^-1 C = W^T D^+ W: one forward substitution on C's rows, and G2 = -L^-T D^+ W B_R
+  // one backward, from the environment contacts' rows on (the scene's are last).
   void robot_torque_maps(RowsBy<kNR>& G2, RowsVector& f_free, Eigen::Matrix<double, kNR, kNR>& H,
                          JointsR& a0, Eigen::Matrix<double, 6, kNR>& H_base,
                          Eigen::Matrix<double, 6, 1>& a0_base) noexcept {

@@ -31,6 +31,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -108,12 +109,13 @@ class DualActiveSetQp {
       }
       return res;
     };
-    if (warm_count_ > 0 && optimal_on_last_active_set(g, x, tolerance)) {
+    const int last = last_active_set();
+    if (last > 0 && optimal_on_last_active_set(last, g, x, tolerance)) {
       res.warm = q_;
       return finish(Status::kOptimal, 0);
     }
     inverse_transpose_of_factor();
-    if (warm_count_ > 0) res.warm = start_from_last_active_set(g, x);
+    if (last > 0) res.warm = start_from_last_active_set(last, g, x);
     for (int it = 0;; ++it) {
       const int p = next_constraint(x, tolerance);
       if (p < 0) return finish(Status::kOptimal, it);
@@ -234,6 +236,18 @@ class DualActiveSetQp {
     }
   }
 
+  // The constraints the last answer's keys name in this solve, once each, into last_set_; how
+  // many.
+  int last_active_set() noexcept {
+    int q = 0;
+    for (int w = 0; w < warm_count_; ++w) {
+      const int i = find_key(warm_keys_[w]);
+      if (i >= 0 && std::find(last_set_.begin(), last_set_.begin() + q, i) == last_set_.begin() + q)
+        last_set_[q++] = i;
+    }
+    return q;
+  }
+
   // The warm start's first try, before J: if the last answer's active set (those of it this
   // solve has) is this problem's too, the minimizer with them as equalities meets every other
   // constraint and its multipliers are >= 0, which the KKT conditions make the optimum. With
@@ -242,20 +256,17 @@ class DualActiveSetQp {
   // constraint. Then, or with a negative multiplier or a violated constraint, false: the solve
   // goes the method's way, which drops and adds. On the feet this holds on almost every tick,
   // and such a tick forms neither J nor a reflection.
-  bool optimal_on_last_active_set(const VectorN& g, VectorN& x, double tolerance) noexcept {
-    int q = 0;
-    for (int w = 0; w < warm_count_; ++w) {
-      const int i = find_key(warm_keys_[w]);
-      if (i < 0 || active_flag_[i]) continue;
-      V_.col(q) = normal(i);
-      active_[q++] = i;
+  bool optimal_on_last_active_set(int q, const VectorN& g, VectorN& x, double tolerance) noexcept {
+    for (int k = 0; k < q; ++k) {
+      const int i = last_set_[k];
+      V_.col(k) = normal(i);
+      active_[k] = i;
       active_flag_[i] = true;
     }
     auto reject = [&] {
       for (int k = 0; k < q; ++k) active_flag_[active_[k]] = false;
       return false;
     };
-    if (q == 0) return false;
     const auto L = llt_.matrixL();
     L.solveInPlace(V_.leftCols(q));
     VectorN Lg = g;
@@ -291,12 +302,10 @@ class DualActiveSetQp {
   // (x = J y, where the objective is 1/2 |y|^2 + (J^T g) . y and the active normals are
   // [R; 0]): y1 = R^-T b_A, y2 = -J2^T g, and R u = y1 + J1^T g. While some u < 0 the most
   // negative leaves. Returns how many it kept.
-  int start_from_last_active_set(const VectorN& g, VectorN& x) noexcept {
-    for (int w = 0; w < warm_count_; ++w) {
-      const int i = find_key(warm_keys_[w]);
-      if (i < 0 || active_flag_[i]) continue;
-      normal_times_J(i);
-      append(i, 0.0);  // dependent on the ones before: it stays out
+  int start_from_last_active_set(int count, const VectorN& g, VectorN& x) noexcept {
+    for (int k = 0; k < count; ++k) {
+      normal_times_J(last_set_[k]);
+      append(last_set_[k], 0.0);  // dependent on the ones before: it stays out
     }
     while (q_ > 0) {
       const VectorN Jg = J_.transpose() * g;  // anew after a removal, which turns J's columns
@@ -450,6 +459,7 @@ class DualActiveSetQp {
   int q_ = 0;
   std::array<int, N> warm_keys_{};  // keys active at the last answer (optimal or cut by the cap)
   int warm_count_ = 0;
+  std::array<int, N> last_set_{};  // the constraints those keys name this solve
 };
 
 }  // namespace pact::firmware

@@ -10,8 +10,8 @@
 // solve. M_jj^-1 = sum_k (1/D_k) z_k z_k^T, z_k = L_jj^-1 e_k, and z_k is nonzero only on
 // joint k's subtree, which is joints k..end_k - 1 when they are numbered depth first: on a
 // humanoid a leg's joint reaches its own leg only, so that sum is a few hundred products, and
-// B S B^T is six rank-one updates. Five six-column solves on the identity cost 2.5 times as
-// much (the standing tick's torque maps, docs/benchmarks.md).
+// B S B^T is six rank-one updates. Against the five six-column solves on the identity (4.1 us)
+// this takes 1.4 us off the standing tick (docs/benchmarks.md).
 //
 // Models whose joints are not numbered depth first (each joint's subtree contiguous after it)
 // take the five solves instead.

@@ -118,6 +118,22 @@ void timed(benchmark::State& state, F&& body) {
   report_percentiles(state, ns);
 }
 
+// timed(), and the means over the timed ticks of the QP's iterations and active constraints,
+// from the status tick() leaves.
+template <typename F>
+void timed_with_qp(benchmark::State& state, const pact::firmware::TickStatus& status, F&& tick) {
+  double iterations = 0.0, active = 0.0;
+  long ticks = 0;
+  timed(state, [&] {
+    tick();
+    iterations += status.qp_iterations;
+    active += status.qp_active_constraints;
+    ++ticks;
+  });
+  state.counters["qp_iterations"] = iterations / static_cast<double>(std::max(1L, ticks));
+  state.counters["qp_active"] = active / static_cast<double>(std::max(1L, ticks));
+}
+
 void controller_tick(benchmark::State& state) {
   Fixture& f = fixture();
   timed(state, [&] {
@@ -152,15 +168,7 @@ void controller_tick_standing(benchmark::State& state) {
   static StandingFixture f;
   const std::uint64_t failures_before = f.controller->qp_failures();
   const int k_before = f.k;
-  double iterations = 0.0, active = 0.0;
-  timed(state, [&] {
-    f.tick();
-    iterations += f.status.qp_iterations;
-    active += f.status.qp_active_constraints;
-  });
-  const double ticks = std::max(1, f.k - k_before);
-  state.counters["qp_iterations"] = iterations / ticks;
-  state.counters["qp_active"] = active / ticks;
+  timed_with_qp(state, f.status, [&] { f.tick(); });
   state.counters["qp_failed_pct"] =
       100.0 * static_cast<double>(f.controller->qp_failures() - failures_before) /
       std::max(1, f.k - k_before);
@@ -212,16 +220,7 @@ void controller_tick_standing_closed_loop(benchmark::State& state) {
     state.SkipWithError("the closed-loop run did not start");
     return;
   }
-  double iterations = 0.0, active = 0.0;
-  long ticks = 0;
-  timed(state, [&] {
-    f.tick();
-    iterations += f.status.qp_iterations;
-    active += f.status.qp_active_constraints;
-    ++ticks;
-  });
-  state.counters["qp_iterations"] = iterations / static_cast<double>(std::max(1L, ticks));
-  state.counters["qp_active"] = active / static_cast<double>(std::max(1L, ticks));
+  timed_with_qp(state, f.status, [&] { f.tick(); });
   if (f.status.faults != 0) state.SkipWithError("controller faulted");
   if (f.status.state != pact::firmware::SitToStandState::kLift) state.SkipWithError("not up");
 }

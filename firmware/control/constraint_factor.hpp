@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace pact::firmware {
@@ -21,12 +22,16 @@ class ConstraintFactor {
   using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kMax, kMax>;
 
   // Factorizes A; pivots below relative_floor times A's largest diagonal entry are dropped.
-  // Right-looking: eliminating pivot k updates each later row i with a contiguous stretch
-  // L(i, k+1..i) -= l_ik * L(k+1..i, k), which vectorizes. The fill of an unpivoted
-  // factorization stays inside the envelope of A (each row from its first non-zero on), so rows
-  // that start after k are skipped whole.
-  void compute(const Eigen::Ref<
-                   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, kMax>>& A,
+  // A's rows come in contacts of kBlock (every contact is 6-D), and the factorization goes by
+  // those blocks, up-looking: block row i is L_ij D_j = (A_ij - sum_k W_ik L_jk^T) L_jj^-T for
+  // j < i, with W_ik = L_ik D_k kept for the row, then its diagonal block A_ii - sum_k W_ik L_ik^T
+  // is factorized entry by entry. The same L and D as eliminating an entry at a time, in
+  // fixed-size 6 x 6 products that the compiler unrolls instead of a store per entry updated.
+  // The fill of an unpivoted factorization stays inside the envelope of A (each row from its
+  // first non-zero on), so the blocks before a block row's first non-zero are skipped whole.
+  // A is taken as the matrix type it is, not as an Eigen::Ref<const>: such a Ref holds room
+  // for a copy of a fixed-capacity matrix (18 KB here), which stayed on the tick's stack.
+  void compute(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, kMax>& A,
                double relative_floor) noexcept {
     n_ = static_cast<int>(A.rows());
     L_ = A.transpose();  // A is symmetric: this is A, copied in memory order
@@ -39,25 +44,38 @@ class ConstraintFactor {
       while (first < i && L_(i, first) == 0.0) ++first;
       start_[i] = first;
     }
-    // Plain loops over raw rows: at these sizes Eigen's per-expression overhead for dynamic
-    // segments costs more than the arithmetic.
-    double column[kMax];
-    double* a = L_.data();
-    const int stride = static_cast<int>(L_.outerStride());
-    for (int k = 0; k < n_; ++k) {
-      const double d = a[k * stride + k];
-      const bool keep = d > floor;
-      D_inv_[k] = keep ? 1.0 / d : 0.0;  // dropped: this row's component of solutions is zero
-      if (!keep) ++dropped_;
-      for (int i = k + 1; i < n_; ++i) column[i] = start_[i] <= k ? a[i * stride + k] : 0.0;
-      for (int i = k + 1; i < n_; ++i) {
-        if (start_[i] > k) continue;
-        double* row = a + i * stride;
-        const double l = keep ? column[i] * D_inv_[k] : 0.0;
-        row[k] = l;
-        if (l == 0.0) continue;
-        for (int j = k + 1; j <= i; ++j) row[j] -= l * column[j];
+    assert(n_ % kBlock == 0 && "rows come in contacts of six");
+    const int blocks = n_ / kBlock;
+    Block W[kMax / kBlock];  // W_ik = L_ik D_k of the block row being made
+    for (int bi = 0; bi < blocks; ++bi) {
+      int first = bi;  // the row's first block with a non-zero
+      for (int r = 0; r < kBlock; ++r) first = std::min(first, start_[kBlock * bi + r] / kBlock);
+      for (int bj = first; bj < bi; ++bj) {
+        Block S = block(bi, bj);
+        for (int bk = std::max(first, block_start_[bj]); bk < bj; ++bk) {
+          const Block Ljk = block(bj, bk);  // fixed strides for the product's kernel
+          S.noalias() -= W[bk] * Ljk.transpose();
+        }
+        // W_ij = S L_jj^-T, then L_ij = W_ij D_j^+: a dropped pivot's column of L is zero,
+        // so W's column there never enters a product (each multiplies a column of L).
+        W[bj].noalias() = S * inverse_transpose_[bj];
+        block(bi, bj) = W[bj] * D_inv_block_[bj].asDiagonal();
       }
+      Block S = block(bi, bi);
+      for (int bk = first; bk < bi; ++bk) {
+        const Block Lik = block(bi, bk);
+        S.noalias() -= W[bk] * Lik.transpose();
+      }
+      factorize_diagonal_block(bi, S, floor);
+      block(bi, bi) = S;
+      // (L_ii^-1)^T for the block rows below; the inverse of a unit lower triangle is one.
+      Block inverse = Block::Identity();
+      for (int c = 0; c < kBlock; ++c) {
+        for (int r = c + 1; r < kBlock; ++r) inverse.row(r) -= S(r, c) * inverse.row(c);
+      }
+      inverse_transpose_[bi] = inverse.transpose();
+      for (int c = 0; c < kBlock; ++c) D_inv_block_[bi](c) = D_inv_[kBlock * bi + c];
+      block_start_[bi] = first;
     }
   }
 
@@ -125,9 +143,8 @@ class ConstraintFactor {
   // forward_in_place: x <- L^-1 x, for x whose rows above `zero_above` are zero (they stay
   // so). backward_in_place: x <- L^-T D^+ x on the rows from `first` on, which need no other
   // rows (L^T is upper triangular); the rows above are left.
-  template <int C>
-  void forward_in_place(Eigen::Matrix<double, Eigen::Dynamic, C, Eigen::RowMajor, kMax, C>& x,
-                        int zero_above = 0) const noexcept {
+  template <typename Derived>
+  void forward_in_place(Eigen::MatrixBase<Derived>& x, int zero_above = 0) const noexcept {
     const double* a = L_.data();
     const int stride = static_cast<int>(L_.outerStride());
     for (int i = zero_above; i < n_; ++i) {
@@ -137,9 +154,8 @@ class ConstraintFactor {
       }
     }
   }
-  template <int C>
-  void backward_in_place(Eigen::Matrix<double, Eigen::Dynamic, C, Eigen::RowMajor, kMax, C>& x,
-                         int first = 0) const noexcept {
+  template <typename Derived>
+  void backward_in_place(Eigen::MatrixBase<Derived>& x, int first = 0) const noexcept {
     for (int i = first; i < n_; ++i) x.row(i) *= D_inv_[i];
     const double* a = L_.data();
     const int stride = static_cast<int>(L_.outerStride());
@@ -150,6 +166,33 @@ class ConstraintFactor {
       }
     }
   }
+  // v <- D^+ L^-1 v, the first half of a solve with the pivots applied: for a product
+  // Y^T A^-1 v = (L^-1 Y)^T (D^+ L^-1 v).
+  template <typename Derived>
+  void scaled_forward_in_place(Eigen::MatrixBase<Derived>& v) const noexcept {
+    const double* a = L_.data();
+    const int stride = static_cast<int>(L_.outerStride());
+    for (int i = 0; i < n_; ++i) {
+      const double* row = a + i * stride;
+      double sum = v(i);
+      for (int k = start_[i]; k < i; ++k) sum -= row[k] * v(k);
+      v(i) = sum;
+    }
+    for (int i = 0; i < n_; ++i) v(i) *= D_inv_[i];
+  }
+
+  // v <- L^-T v, the second half of a solve after scaled_forward_in_place.
+  template <typename Derived>
+  void transpose_solve_in_place(Eigen::MatrixBase<Derived>& v) const noexcept {
+    const double* a = L_.data();
+    const int stride = static_cast<int>(L_.outerStride());
+    for (int k = n_ - 1; k > 0; --k) {  // a column of L^T at a time
+      const double* row = a + k * stride;
+      const double vk = v(k);
+      for (int i = start_[k]; i < k; ++i) v(i) -= row[i] * vk;
+    }
+  }
+
   // D^+ (zero where a pivot was dropped).
   double pivot_inverse(int i) const noexcept { return D_inv_[i]; }
 
@@ -157,8 +200,38 @@ class ConstraintFactor {
   int rows() const noexcept { return n_; }
 
  private:
+  static constexpr int kBlock = 6;
+  static_assert(kMax % kBlock == 0, "rows come in contacts of six");
+  using Block = Eigen::Matrix<double, kBlock, kBlock, Eigen::RowMajor>;
+
+  auto block(int bi, int bj) noexcept {
+    return L_.template block<kBlock, kBlock>(kBlock * bi, kBlock * bj);
+  }
+
+  // L D L^T of a diagonal block S (its lower triangle, with the earlier blocks' updates),
+  // an entry at a time: L into S's strict lower triangle, the pivots' inverses into D_inv_.
+  // A pivot under the floor is dropped: its inverse and its column of L are zero.
+  void factorize_diagonal_block(int bi, Block& S, double floor) noexcept {
+    for (int k = 0; k < kBlock; ++k) {
+      const double d = S(k, k);
+      const bool keep = d > floor;
+      D_inv_[kBlock * bi + k] = keep ? 1.0 / d : 0.0;
+      if (!keep) ++dropped_;
+      const Eigen::Matrix<double, kBlock, 1> column = S.col(k);  // before it becomes L's
+      for (int i = k + 1; i < kBlock; ++i) {
+        const double l = column(i) * D_inv_[kBlock * bi + k];
+        S(i, k) = l;
+        if (l == 0.0) continue;
+        for (int j = k + 1; j <= i; ++j) S(i, j) -= l * column(j);
+      }
+    }
+  }
+
   Matrix L_;
-  int start_[kMax] = {};  // first non-zero column of each row of A
+  int start_[kMax] = {};                    // first non-zero column of each row of A
+  int block_start_[kMax / kBlock] = {};     // first block with a non-zero in each block row
+  Block inverse_transpose_[kMax / kBlock];  // (L_ii^-1)^T of each diagonal block
+  Eigen::Matrix<double, kBlock, 1> D_inv_block_[kMax / kBlock];  // D_inv_ by blocks
   double D_inv_[kMax] = {};
   int n_ = 0;
   int dropped_ = 0;

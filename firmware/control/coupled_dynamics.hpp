@@ -146,13 +146,16 @@ class CoupledDynamics {
 
   // The partner's joint torques are an input of the tick: their push on the constraints,
   // Q_H M_H^-1 B_H tau_H, is formed once here and used by both overloads below.
-  void set_partner_torques(const JointsH& tau_H) noexcept { partner_push_ = partner_push(tau_H); }
+  void set_partner_torques(const JointsH& tau_H) noexcept {
+    partner_push_ = partner_push(tau_H);
+    scaled_forward_push_ = scaled_forward(partner_push_);
+  }
   void contact_wrenches(const JointsR& tau_R, RowsVector& f) const noexcept {
     wrenches_from_push(partner_push_, tau_R, f);
   }
   void robot_momentum_task(Eigen::Matrix<double, 6, kNR>& A, Eigen::Matrix<double, 6, 1>& b_H,
                            Eigen::Matrix<double, 6, 1>& c) const noexcept {
-    momentum_task_with_push(partner_push_, A, b_H, c);
+    momentum_task_with_push(scaled_forward_push_, A, b_H, c);
   }
 
   // Everything R's torques do, as affine maps at the partner torques of set_partner_torques:
@@ -189,8 +192,8 @@ class CoupledDynamics {
       }
     }
     // f_free = -Gamma^-1 push + G3; the push's part alone moves R by C^T (-Gamma^-1 push).
-    RowsVector pushed = -partner_push_;
-    solve_gamma(pushed);
+    RowsVector pushed = -scaled_forward_push_;  // its first half, D^+ L^-1, is made
+    factor_.transpose_solve_in_place(pushed);
     f_free = pushed + G3_;
     DofsR y = -uR_;
     y.noalias() += C.transpose() * f_free;
@@ -302,7 +305,8 @@ class CoupledDynamics {
                         Eigen::Matrix<double, P, 1>& c) const noexcept {
     TaskRows<P> St(rows(), P);
     St.noalias() = QR_.lazyProduct(K);  // T^T
-    task_terms(J, K.template bottomRows<kNR>(), dJ_nu, partner_push(tau_H), St, A, b_H, c);
+    task_terms(J, K.template bottomRows<kNR>(), dJ_nu, scaled_forward(partner_push(tau_H)), St, A,
+               b_H, c);
   }
 
   // The centroidal momentum task, J = J_cmm: M_R^-1 J_cmm^T = [X_G^T; 0] exactly (J_cmm is the
@@ -311,10 +315,11 @@ class CoupledDynamics {
   void robot_momentum_task(const JointsH& tau_H, Eigen::Matrix<double, 6, kNR>& A,
                            Eigen::Matrix<double, 6, 1>& b_H,
                            Eigen::Matrix<double, 6, 1>& c) const noexcept {
-    momentum_task_with_push(partner_push(tau_H), A, b_H, c);
+    momentum_task_with_push(scaled_forward(partner_push(tau_H)), A, b_H, c);
   }
 
-  void momentum_task_with_push(const RowsVector& push, Eigen::Matrix<double, 6, kNR>& A,
+  // The momentum task with the partner's push given as its scaled_forward.
+  void momentum_task_with_push(const RowsVector& scaled_push, Eigen::Matrix<double, 6, kNR>& A,
                                Eigen::Matrix<double, 6, 1>& b_H,
                                Eigen::Matrix<double, 6, 1>& c) const noexcept {
     const Eigen::Matrix<double, kNvR, 6> K = inverse_mass_times_cmm_transpose(*dR_);
@@ -328,7 +333,7 @@ class CoupledDynamics {
       }
     }
     task_terms<6>(dR_->centroidal_matrix, Eigen::Matrix<double, kNR, 6>::Zero(),
-                  dR_->centroidal_bias, push, St, A, b_H, c);
+                  dR_->centroidal_bias, scaled_push, St, A, b_H, c);
   }
 
   // M_R^-1 J_cmm^T in closed form (see robot_momentum_task).
@@ -362,10 +367,19 @@ class CoupledDynamics {
   }
 
  private:
+  // Row-major (but a vector), so that the factor's half solves run across a row's P entries.
   template <int P>
-  using TaskRows = Eigen::Matrix<double, Eigen::Dynamic, P, 0, kMaxRows, P>;
+  using TaskRows = Eigen::Matrix<double, Eigen::Dynamic, P,
+                                 P == 1 ? Eigen::ColMajor : Eigen::RowMajor, kMaxRows, P>;
   template <int P>
   using RowMajorRowsBy = Eigen::Matrix<double, Eigen::Dynamic, P, Eigen::RowMajor, kMaxRows, P>;
+
+  // D^+ L^-1 v (Gamma = L D L^T), the half of Gamma^-1 v that a product u^T Gamma^-1 v needs
+  // when L^-1 u is at hand.
+  RowsVector scaled_forward(RowsVector v) const noexcept {
+    factor_.scaled_forward_in_place(v);
+    return v;
+  }
 
   // f* = -Gamma^-1 (push + Q_R M_R^-1 B_R tau_R) + G3.
   void wrenches_from_push(const RowsVector& push, const JointsR& tau_R,
@@ -393,19 +407,27 @@ class CoupledDynamics {
     return push;
   }
 
-  // Given St = T^T = Q_R M_R^-1 J^T and the joint rows of M_R^-1 J^T (push = Q_H M_H^-1 B tau_H):
+  // Given St = T^T = Q_R M_R^-1 J^T and the joint rows of M_R^-1 J^T (scaled_push the
+  // scaled_forward of push = Q_H M_H^-1 B tau_H):
   // with S = T Gamma^-1,
   // A = [M_R^-1 (J^T - Q_R^T S^T)]_joints^T, b_H = -S Q_H M_H^-1 B_H tau_H,
   // c = dJ nu + T G3 - J M_R^-1 h_R.
   template <int P, typename KJoints>
   void task_terms(const Eigen::Matrix<double, P, kNvR>& J, const KJoints& K_joints,
-                  const Eigen::Matrix<double, P, 1>& dJ_nu, const RowsVector& push, TaskRows<P>& St,
-                  Eigen::Matrix<double, P, kNR>& A, Eigen::Matrix<double, P, 1>& b_H,
-                  Eigen::Matrix<double, P, 1>& c) const noexcept {
+                  const Eigen::Matrix<double, P, 1>& dJ_nu, const RowsVector& scaled_push,
+                  TaskRows<P>& St, Eigen::Matrix<double, P, kNR>& A,
+                  Eigen::Matrix<double, P, 1>& b_H, Eigen::Matrix<double, P, 1>& c) const noexcept {
     c = dJ_nu;
     c.noalias() += St.transpose() * G3_;
     c.noalias() -= J * uR_;
-    solve_gamma(St);  // now S^T
+    // With Gamma = L D L^T and W = L^-1 St: b_H = -St^T Gamma^-1 push = -W^T D^+ L^-1 push,
+    // and Y below reads S^T = L^-T D^+ W only on the rows of R's contacts. St is zero on the
+    // rows before R's first contact, so W is too, and the backward half from that row on
+    // needs no other: both halves skip the partner's contacts.
+    const int from = 6 * first_contact([](const Contact& c) { return c.involves_robot(); });
+    factor_.forward_in_place(St, from);  // now W
+    b_H.noalias() = -St.transpose() * scaled_push;
+    factor_.backward_in_place(St, from);  // now S^T, on those rows
     // Y = Q_R^T S^T, contact by contact (fixed-size blocks), then M^-1 Y.
     Eigen::Matrix<double, kNvR, P, P == 1 ? Eigen::ColMajor : Eigen::RowMajor> Y;
     Y.setZero();
@@ -424,7 +446,6 @@ class CoupledDynamics {
       }
     }
     A = (K_joints - Y.template bottomRows<kNR>()).transpose();
-    b_H.noalias() = -St.transpose() * push;
   }
 
   // The index of the first contact that `is` holds for (count() when none).
@@ -453,15 +474,14 @@ class CoupledDynamics {
   void half_solve(const typename Model::Data& d, const Q& Qa, Z& Za,
                   std::array<Mask, kMaxContacts>& mask, Involves involves) noexcept {
     constexpr int kNv = Model::kNumDofs;
-    Za.resize(kNv, Qa.rows());  // columns of contacts not touching the agent are never read
+    // Contacts not touching the agent keep stale columns, never read (their mask is empty).
     for (int i = 0; i < contacts_.count(); ++i) {
       mask[i] = 0;
       if (!involves(contacts_[i])) continue;
       // The contact's six columns of Q_a^T, row-major, solved together.
-      Eigen::Matrix<double, kNv, 6, Eigen::RowMajor> block =
-          Qa.template middleRows<6>(6 * i).transpose();
+      auto& block = Za[i];
+      block = Qa.template middleRows<6>(6 * i).transpose();
       Model::solve_lower_transpose6(d, block.data());
-      Za.template middleCols<6>(6 * i) = block;
       for (int r = 0; r < kNv; ++r) {
         mask[i] |= block.row(r).isZero(0.0) ? Mask{0} : Mask{1} << r;
       }
@@ -472,10 +492,10 @@ class CoupledDynamics {
   template <typename Z, typename Dinv>
   static void add_block(const Z& Za, const Dinv& dinv, Mask common, int i, int j,
                         Eigen::Matrix<double, 6, 6>& block) noexcept {
-    for (int r = 0; common != 0; ++r, common >>= 1) {
-      if ((common & 1u) == 0) continue;
-      const Eigen::Matrix<double, 6, 1> zi = Za.row(r).template segment<6>(6 * i).transpose();
-      const Eigen::Matrix<double, 1, 6> zj = dinv(r) * Za.row(r).template segment<6>(6 * j);
+    for (; common != 0; common &= common - 1) {
+      const int r = lowest_bit(common);
+      const Eigen::Matrix<double, 6, 1> zi = Za[i].row(r).transpose();
+      const Eigen::Matrix<double, 1, 6> zj = dinv(r) * Za[j].row(r);
       block.noalias() += zi * zj;
     }
   }
@@ -615,8 +635,11 @@ class CoupledDynamics {
   RowsBy<kNvH> QH_;
   RowsBy<kNvR> QR_;
   RowsVector dQV_;
-  Eigen::Matrix<double, kNvH, Eigen::Dynamic, 0, kNvH, kMaxRows> ZH_;  // L_H^-T Q_H^T
-  Eigen::Matrix<double, kNvR, Eigen::Dynamic, 0, kNvR, kMaxRows> ZR_;  // L_R^-T Q_R^T
+  // L_a^-T Q_a^T, a contact's six columns at a time, row-major: add_block reads a DoF's six.
+  template <int kNv>
+  using ContactColumns = std::array<Eigen::Matrix<double, kNv, 6, Eigen::RowMajor>, kMaxContacts>;
+  ContactColumns<kNvH> ZH_;
+  ContactColumns<kNvR> ZR_;
   std::array<Mask, kMaxContacts> maskH_{}, maskR_{};  // DoFs where each contact's Z is not zero
   std::array<Mask, kMaxContacts> qr_columns_{};       // R's DoFs where its Q_R rows are not zero
   RowsMatrix Gamma_;
@@ -625,6 +648,7 @@ class CoupledDynamics {
   DofsR uR_;                           // M_R^-1 (h_R - known force)
   RowsVector G3_;
   RowsVector partner_push_;           // partner_push of set_partner_torques
+  RowsVector scaled_forward_push_;    // D^+ L^-1 partner_push_ (Gamma = L D L^T)
   DofsR pushed_dnu_ = DofsR::Zero();  // R's acceleration from that push (robot_torque_maps)
   RowsVector anchor_;  // E a of the compliant contacts (add_compliance), zero elsewhere
   int dropped_pivots_ = 0;

@@ -145,7 +145,8 @@ class CoupledDynamics {
   }
 
   // The partner's joint torques are an input of the tick: their push on the constraints,
-  // Q_H M_H^-1 B_H tau_H, is formed once here and used by both overloads below.
+  // Q_H M_H^-1 B_H tau_H, is formed once here, with the first half of its solve through Gamma
+  // (scaled_forward), and used by both overloads below and by robot_torque_maps.
   void set_partner_torques(const JointsH& tau_H) noexcept {
     partner_push_ = partner_push(tau_H);
     scaled_forward_push_ = scaled_forward(partner_push_);
@@ -367,7 +368,8 @@ class CoupledDynamics {
   }
 
  private:
-  // Row-major (but a vector), so that the factor's half solves run across a row's P entries.
+  // Row-major, so that the factor's half solves run across a row's P entries (one column
+  // stays column-major, as Eigen requires of a vector).
   template <int P>
   using TaskRows = Eigen::Matrix<double, Eigen::Dynamic, P,
                                  P == 1 ? Eigen::ColMajor : Eigen::RowMajor, kMaxRows, P>;
@@ -428,13 +430,17 @@ class CoupledDynamics {
     factor_.forward_in_place(St, from);  // now W
     b_H.noalias() = -St.transpose() * scaled_push;
     factor_.backward_in_place(St, from);  // now S^T, on those rows
-    // Y = Q_R^T S^T, contact by contact (fixed-size blocks), then M^-1 Y.
+    // Y = Q_R^T S^T, contact by contact, on the DoFs where the contact's rows of Q_R are not
+    // zero (the base and its frame's chain: qr_columns_), then M^-1 Y.
     Eigen::Matrix<double, kNvR, P, P == 1 ? Eigen::ColMajor : Eigen::RowMajor> Y;
     Y.setZero();
     for (int i = 0; i < contacts_.count(); ++i) {
       if (!contacts_[i].involves_robot()) continue;
-      Y.noalias() +=
-          QR_.template middleRows<6>(6 * i).transpose() * St.template middleRows<6>(6 * i);
+      const Eigen::Matrix<double, 6, P> S_i = St.template middleRows<6>(6 * i);
+      for (Mask m = qr_columns_[i]; m != 0; m &= m - 1) {
+        const int j = lowest_bit(m);
+        Y.row(j).noalias() += QR_.col(j).template segment<6>(6 * i).transpose() * S_i;
+      }
     }
     if constexpr (P == 6) {
       ModelR::solve_mass_matrix6(*dR_, Y.data());

@@ -91,7 +91,8 @@ class SitToStandController {
 
   // Saturation without losing the task: a joint over its limit is held at the limit and the
   // law is solved again for the others (an active set, config_.saturation_resolves rounds), so
-  // that when the CoP guard caps the ankles, hips and torso make up the momentum rate.
+  // that when a joint is capped the others make up the momentum rate (seated and leaning; on
+  // the feet the QP holds the limits).
   void resolve_saturated(const Eigen::Matrix<double, 6, kNR>& A, const Vector6& b_H,
                          const Vector6& c, bool leaning, const JointsR& limit, JointsR tau_0,
                          JointsR weight_inv, JointsR& tau) noexcept;

@@ -59,7 +59,9 @@ class ConstraintFactor {
         // W_ij = S L_jj^-T, then L_ij = W_ij D_j^+: a dropped pivot's column of L is zero,
         // so W's column there never enters a product (each multiplies a column of L).
         W[bj].noalias() = S * inverse_transpose_[bj];
-        block(bi, bj) = W[bj] * D_inv_block_[bj].asDiagonal();
+        block(bi, bj) =
+            W[bj] *
+            Eigen::Map<const Eigen::Matrix<double, kBlock, 1>>(D_inv_ + kBlock * bj).asDiagonal();
       }
       Block S = block(bi, bi);
       for (int bk = first; bk < bi; ++bk) {
@@ -74,7 +76,6 @@ class ConstraintFactor {
         for (int r = c + 1; r < kBlock; ++r) inverse.row(r) -= S(r, c) * inverse.row(c);
       }
       inverse_transpose_[bi] = inverse.transpose();
-      for (int c = 0; c < kBlock; ++c) D_inv_block_[bi](c) = D_inv_[kBlock * bi + c];
       block_start_[bi] = first;
     }
   }
@@ -89,21 +90,9 @@ class ConstraintFactor {
       return;
     }
     for (int c = 0; c < x.cols(); ++c) {
-      double* v = &x.coeffRef(0, c);  // a column of a column-major x is contiguous
-      const double* a = L_.data();
-      const int stride = static_cast<int>(L_.outerStride());
-      for (int i = 0; i < n_; ++i) {  // L y = x
-        const double* row = a + i * stride;
-        double sum = v[i];
-        for (int k = start_[i]; k < i; ++k) sum -= row[k] * v[k];
-        v[i] = sum;
-      }
-      for (int i = 0; i < n_; ++i) v[i] *= D_inv_[i];
-      for (int k = n_ - 1; k > 0; --k) {  // L^T z = y, a column of L^T at a time
-        const double* row = a + k * stride;
-        const double vk = v[k];
-        for (int i = start_[k]; i < k; ++i) v[i] -= row[i] * vk;
-      }
+      auto v = x.col(c);
+      scaled_forward_in_place(v);
+      transpose_solve_in_place(v);
     }
   }
 
@@ -231,7 +220,6 @@ class ConstraintFactor {
   int start_[kMax] = {};                    // first non-zero column of each row of A
   int block_start_[kMax / kBlock] = {};     // first block with a non-zero in each block row
   Block inverse_transpose_[kMax / kBlock];  // (L_ii^-1)^T of each diagonal block
-  Eigen::Matrix<double, kBlock, 1> D_inv_block_[kMax / kBlock];  // D_inv_ by blocks
   double D_inv_[kMax] = {};
   int n_ = 0;
   int dropped_ = 0;

@@ -141,18 +141,17 @@ class CoupledDynamics {
   // f* = G1 tau_H + G2 tau_R + G3: one wrench per contact, [force; torque about the contact
   // point], world axes; for mutual contacts the wrench R applies on H.
   void contact_wrenches(const JointsH& tau_H, const JointsR& tau_R, RowsVector& f) const noexcept {
-    wrenches_from_push(partner_push(tau_H), tau_R, f);
+    wrenches_from_push(scaled_forward(partner_push(tau_H)), tau_R, f);
   }
 
   // The partner's joint torques are an input of the tick: their push on the constraints,
   // Q_H M_H^-1 B_H tau_H, is formed once here, with the first half of its solve through Gamma
   // (scaled_forward), and used by both overloads below and by robot_torque_maps.
   void set_partner_torques(const JointsH& tau_H) noexcept {
-    partner_push_ = partner_push(tau_H);
-    scaled_forward_push_ = scaled_forward(partner_push_);
+    scaled_forward_push_ = scaled_forward(partner_push(tau_H));
   }
   void contact_wrenches(const JointsR& tau_R, RowsVector& f) const noexcept {
-    wrenches_from_push(partner_push_, tau_R, f);
+    wrenches_from_push(scaled_forward_push_, tau_R, f);
   }
   void robot_momentum_task(Eigen::Matrix<double, 6, kNR>& A, Eigen::Matrix<double, 6, 1>& b_H,
                            Eigen::Matrix<double, 6, 1>& c) const noexcept {
@@ -383,15 +382,18 @@ class CoupledDynamics {
     return v;
   }
 
-  // f* = -Gamma^-1 (push + Q_R M_R^-1 B_R tau_R) + G3.
-  void wrenches_from_push(const RowsVector& push, const JointsR& tau_R,
+  // f* = -Gamma^-1 (push + Q_R M_R^-1 B_R tau_R) + G3, from the push's first half (its
+  // scaled_forward): R's part is zero on the rows before R's first contact, so its forward
+  // half starts there, and one backward half takes both.
+  void wrenches_from_push(const RowsVector& scaled_push, const JointsR& tau_R,
                           RowsVector& f) const noexcept {
-    f = -push;
-    add_Q_times(
-        QR_, -inverse_mass_times_joint_torque<ModelR>(*dR_, tau_R),
-        [](const Contact& c) { return c.involves_robot(); }, f);
-    solve_gamma(f);
-    f += G3_;
+    const auto involves_robot = [](const Contact& c) { return c.involves_robot(); };
+    f = RowsVector::Zero(rows());
+    add_Q_times(QR_, inverse_mass_times_joint_torque<ModelR>(*dR_, tau_R), involves_robot, f);
+    factor_.forward_in_place(f, 6 * first_contact(involves_robot));
+    for (int i = 0; i < rows(); ++i) f(i) = f(i) * factor_.pivot_inverse(i) + scaled_push(i);
+    factor_.transpose_solve_in_place(f);
+    f = G3_ - f;
   }
 
   // Q_H M_H^-1 B_H tau_H: what the partner's torques do to the constraints; less, on the mutual
@@ -653,8 +655,8 @@ class CoupledDynamics {
   Eigen::Matrix<double, kNvH, 1> uH_;  // M_H^-1 h_H
   DofsR uR_;                           // M_R^-1 (h_R - known force)
   RowsVector G3_;
-  RowsVector partner_push_;           // partner_push of set_partner_torques
-  RowsVector scaled_forward_push_;    // D^+ L^-1 partner_push_ (Gamma = L D L^T)
+  // D^+ L^-1 (Gamma = L D L^T) of the partner_push of set_partner_torques.
+  RowsVector scaled_forward_push_;
   DofsR pushed_dnu_ = DofsR::Zero();  // R's acceleration from that push (robot_torque_maps)
   RowsVector anchor_;  // E a of the compliant contacts (add_compliance), zero elsewhere
   int dropped_pivots_ = 0;

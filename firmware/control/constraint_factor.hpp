@@ -33,18 +33,34 @@ class ConstraintFactor {
   // for a copy of a fixed-capacity matrix (18 KB here), which stayed on the tick's stack.
   void compute(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, kMax>& A,
                double relative_floor) noexcept {
-    n_ = static_cast<int>(A.rows());
+    begin(static_cast<int>(A.rows()));
     L_ = A.transpose();  // A is symmetric: this is A, copied in memory order
+    compute(relative_floor);
+  }
+
+  // The same for A written in place, its lower triangle only (the factorization reads nothing
+  // above it): begin(n), then every block (bi, bj) with bi >= bj through lower_block, all of
+  // each diagonal block's lower triangle included, zeros too, then compute(relative_floor).
+  // A caller that makes A by blocks saves the copy and the upper triangle's writes.
+  void begin(int n) noexcept {
+    assert(n % kBlock == 0 && "rows come in contacts of six");
+    n_ = n;
+    L_.resize(n, n);
+  }
+  auto lower_block(int bi, int bj) noexcept {
+    assert(bi >= bj);
+    return block(bi, bj);
+  }
+  void compute(double relative_floor) noexcept {
     dropped_ = 0;
     double max_diag = 0.0;
-    for (int i = 0; i < n_; ++i) max_diag = std::max(max_diag, A(i, i));
+    for (int i = 0; i < n_; ++i) max_diag = std::max(max_diag, L_(i, i));
     const double floor = relative_floor * max_diag;
     for (int i = 0; i < n_; ++i) {
       int first = 0;
       while (first < i && L_(i, first) == 0.0) ++first;
       start_[i] = first;
     }
-    assert(n_ % kBlock == 0 && "rows come in contacts of six");
     const int blocks = n_ / kBlock;
     Block W[kMax / kBlock];  // W_ik = L_ik D_k of the block row being made
     for (int bi = 0; bi < blocks; ++bi) {
@@ -134,13 +150,30 @@ class ConstraintFactor {
   // rows (L^T is upper triangular); the rows above are left.
   template <typename Derived>
   void forward_in_place(Eigen::MatrixBase<Derived>& x, int zero_above = 0) const noexcept {
+    if constexpr (Derived::ColsAtCompileTime == 1) {
+      for (int i = zero_above; i < n_; ++i) {
+        const int k0 = std::max(start_[i], zero_above);
+        x(i) -= dot(i, k0, x);
+      }
+      return;
+    }
+    // Row i is x(i) less a sum over the rows above: summed in two chains, so that the adds
+    // of one do not wait on the other's (the sum is latency-bound at six columns).
+    using Row = Eigen::Matrix<double, 1, Derived::ColsAtCompileTime, Eigen::RowMajor, 1,
+                              Derived::MaxColsAtCompileTime>;
     const double* a = L_.data();
     const int stride = static_cast<int>(L_.outerStride());
     for (int i = zero_above; i < n_; ++i) {
       const double* row = a + i * stride;
-      for (int k = std::max(start_[i], zero_above); k < i; ++k) {
-        if (row[k] != 0.0) x.row(i).noalias() -= row[k] * x.row(k);
+      Row even = x.row(i);
+      Row odd = Row::Zero(x.cols());
+      int k = std::max(start_[i], zero_above);
+      for (; k + 1 < i; k += 2) {
+        even.noalias() -= row[k] * x.row(k);
+        odd.noalias() -= row[k + 1] * x.row(k + 1);
       }
+      if (k < i) even.noalias() -= row[k] * x.row(k);
+      x.row(i) = even + odd;
     }
   }
   template <typename Derived>
@@ -159,26 +192,16 @@ class ConstraintFactor {
   // Y^T A^-1 v = (L^-1 Y)^T (D^+ L^-1 v).
   template <typename Derived>
   void scaled_forward_in_place(Eigen::MatrixBase<Derived>& v) const noexcept {
-    const double* a = L_.data();
-    const int stride = static_cast<int>(L_.outerStride());
-    for (int i = 0; i < n_; ++i) {
-      const double* row = a + i * stride;
-      double sum = v(i);
-      for (int k = start_[i]; k < i; ++k) sum -= row[k] * v(k);
-      v(i) = sum;
-    }
+    for (int i = 0; i < n_; ++i) v(i) -= dot(i, start_[i], v);
     for (int i = 0; i < n_; ++i) v(i) *= D_inv_[i];
   }
 
   // v <- L^-T v, the second half of a solve after scaled_forward_in_place.
   template <typename Derived>
   void transpose_solve_in_place(Eigen::MatrixBase<Derived>& v) const noexcept {
-    const double* a = L_.data();
-    const int stride = static_cast<int>(L_.outerStride());
-    for (int k = n_ - 1; k > 0; --k) {  // a column of L^T at a time
-      const double* row = a + k * stride;
-      const double vk = v(k);
-      for (int i = start_[k]; i < k; ++i) v(i) -= row[i] * vk;
+    for (int k = n_ - 1; k > 0; --k) {  // a column of L^T at a time: row k of L, contiguous
+      const int i0 = start_[k];
+      v.segment(i0, k - i0) -= v(k) * L_.row(k).segment(i0, k - i0).transpose();
     }
   }
 
@@ -192,6 +215,12 @@ class ConstraintFactor {
   static constexpr int kBlock = 6;
   static_assert(kMax % kBlock == 0, "rows come in contacts of six");
   using Block = Eigen::Matrix<double, kBlock, kBlock, Eigen::RowMajor>;
+
+  // L(i, k0..i-1) v(k0..i-1): a row of L is contiguous, so the dot runs in vector registers.
+  template <typename Derived>
+  double dot(int i, int k0, const Eigen::MatrixBase<Derived>& v) const noexcept {
+    return L_.row(i).segment(k0, i - k0).dot(v.segment(k0, i - k0).transpose());
+  }
 
   auto block(int bi, int bj) noexcept {
     return L_.template block<kBlock, kBlock>(kBlock * bi, kBlock * bj);

@@ -42,7 +42,6 @@ class CoupledDynamics {
 
   // Fixed capacity, run-time row count: Eigen keeps these on the stack or in the object.
   using RowsVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
-  using RowsMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
   template <int C>
   using RowsBy = Eigen::Matrix<double, Eigen::Dynamic, C, 0, kMaxRows, C>;
   using JointsH = Eigen::Matrix<double, kNH, 1>;
@@ -92,25 +91,25 @@ class CoupledDynamics {
       if (!contacts[i].involves_partner()) QH_.template middleRows<6>(6 * i).setZero();
       if (!contacts[i].involves_robot()) QR_.template middleRows<6>(6 * i).setZero();
       fill_rows(contacts[i], 6 * i, dH, dR);
-      qr_columns_[i] = 0;
-      for (int j = 0; j < kNvR; ++j) {
-        if (!QR_.template block<6, 1>(6 * i, j).isZero(0.0)) qr_columns_[i] |= Mask{1} << j;
-      }
+      const Contact& c = contacts[i];
+      maskH_[i] = support<ModelH>(c.partner_frame);
+      maskR_[i] = support<ModelR>(c.robot_frame) | support<ModelR>(c.loop_frame);
     }
 
     // Gamma_a = Q_a M_a^-1 Q_a^T = Z_a^T D_a^-1 Z_a with Z_a = L_a^-T Q_a^T (M_a = L^T D L).
     // Z keeps the sparsity of the Jacobians (a frame's chain and the base), so each 6 x 6 block
     // of Gamma sums only over the DoFs two contacts share.
-    half_solve<ModelH>(dH, QH_, ZH_, maskH_, [](const Contact& c) { return c.involves_partner(); });
-    half_solve<ModelR>(dR, QR_, ZR_, maskR_, [](const Contact& c) { return c.involves_robot(); });
-    Gamma_.resize(rows, rows);  // every block is written
+    half_solve<ModelH>(dH, QH_, ZH_, [](const Contact& c) { return c.involves_partner(); });
+    half_solve<ModelR>(dR, QR_, ZR_, [](const Contact& c) { return c.involves_robot(); });
+    // Made in the factor's storage, its lower triangle only: every block (i, j), i >= j, is
+    // written (ConstraintFactor::begin).
+    factor_.begin(rows);
     for (int i = 0; i < contacts.count(); ++i) {
-      for (int j = i; j < contacts.count(); ++j) {
-        Eigen::Matrix<double, 6, 6> block = Eigen::Matrix<double, 6, 6>::Zero();
+      for (int j = 0; j <= i; ++j) {
+        Block6 block = Block6::Zero();  // the factor's storage order
         add_block(ZH_, dH.mass_factor_inv_diagonal, maskH_[i] & maskH_[j], i, j, block);
         add_block(ZR_, dR.mass_factor_inv_diagonal, maskR_[i] & maskR_[j], i, j, block);
-        Gamma_.template block<6, 6>(6 * i, 6 * j) = block;
-        Gamma_.template block<6, 6>(6 * j, 6 * i) = block.transpose();
+        factor_.lower_block(i, j) = block;
       }
     }
     anchor_ = RowsVector::Zero(rows);
@@ -177,13 +176,13 @@ class CoupledDynamics {
     Eigen::Matrix<double, kNvR, kNvR> Minv;
     MassMatrixInverse<ModelR>::compute(*dR_, Minv);
     // C = Q_R M_R^-1, row by row: a contact's rows of Q_R are nonzero only on the base and its
-    // frame's chain (Q_R's columns in qr_columns_), and those of contacts without R are zero,
+    // frame's chain (Q_R's columns in maskR_), and those of contacts without R are zero,
     // in Q_R and in C. M^-1 is symmetric: its row j is its column j, contiguous.
     RowMajorRowsBy<kNvR> C(rows(), kNvR);
     for (int i = 0; i < contacts_.count(); ++i) {
       C.template middleRows<6>(6 * i).setZero();
       if (!contacts_[i].involves_robot()) continue;
-      for (Mask m = qr_columns_[i]; m != 0; m &= m - 1) {
+      for (Mask m = maskR_[i]; m != 0; m &= m - 1) {
         const int j = lowest_bit(m);
         for (int r = 0; r < 6; ++r) {
           const double q = QR_(6 * i + r, j);
@@ -351,7 +350,6 @@ class CoupledDynamics {
   const RowsBy<kNvH>& QH() const noexcept { return QH_; }
   const RowsBy<kNvR>& QR() const noexcept { return QR_; }
   const RowsVector& dQV() const noexcept { return dQV_; }
-  const RowsMatrix& Gamma() const noexcept { return Gamma_; }
   const RowsVector& G3() const noexcept { return G3_; }
   bool rank_deficient() const noexcept { return dropped_pivots_ > 0; }
   int dropped_pivots() const noexcept { return dropped_pivots_; }
@@ -433,13 +431,13 @@ class CoupledDynamics {
     b_H.noalias() = -St.transpose() * scaled_push;
     factor_.backward_in_place(St, from);  // now S^T, on those rows
     // Y = Q_R^T S^T, contact by contact, on the DoFs where the contact's rows of Q_R are not
-    // zero (the base and its frame's chain: qr_columns_), then M^-1 Y.
+    // zero (the base and its frame's chain: maskR_), then M^-1 Y.
     Eigen::Matrix<double, kNvR, P, P == 1 ? Eigen::ColMajor : Eigen::RowMajor> Y;
     Y.setZero();
     for (int i = 0; i < contacts_.count(); ++i) {
       if (!contacts_[i].involves_robot()) continue;
       const Eigen::Matrix<double, 6, P> S_i = St.template middleRows<6>(6 * i);
-      for (Mask m = qr_columns_[i]; m != 0; m &= m - 1) {
+      for (Mask m = maskR_[i]; m != 0; m &= m - 1) {
         const int j = lowest_bit(m);
         Y.row(j).noalias() += QR_.col(j).template segment<6>(6 * i).transpose() * S_i;
       }
@@ -478,28 +476,42 @@ class CoupledDynamics {
   static_assert(kNvH <= 64 && kNvR <= 64, "support masks hold 64 DoFs");
   static int lowest_bit(Mask m) noexcept { return __builtin_ctzll(m); }
 
+  // The DoFs a frame's Jacobian can move (the base's six and the joints from the frame's body
+  // up to the base); none for no frame (-1). A contact's rows of Q_a are zero elsewhere, and
+  // so are its columns of Z_a = L_a^-T Q_a^T: M_a's factor follows the tree (L_a(i, k) is zero
+  // unless k is an ancestor of i), so L_a^-T carries a DoF's entry only to its ancestors.
+  template <typename Model>
+  static Mask support(int frame) noexcept {
+    static constexpr std::array<Mask, Model::kNumFrames> kSupport = [] {
+      std::array<Mask, Model::kNumFrames> m{};
+      for (int f = 0; f < Model::kNumFrames; ++f) {
+        m[f] = (Mask{1} << 6) - 1;
+        // Body b > 0 turns by joint b - 1, DoF 6 + b - 1 (the generated tables' convention).
+        for (int b = Model::kFrames[f].body; b > 0; b = Model::kBodies[b].parent)
+          m[f] |= Mask{1} << (5 + b);
+      }
+      return m;
+    }();
+    return frame < 0 ? Mask{0} : kSupport[frame];
+  }
+
   template <typename Model, typename Q, typename Z, typename Involves>
-  void half_solve(const typename Model::Data& d, const Q& Qa, Z& Za,
-                  std::array<Mask, kMaxContacts>& mask, Involves involves) noexcept {
-    constexpr int kNv = Model::kNumDofs;
+  void half_solve(const typename Model::Data& d, const Q& Qa, Z& Za, Involves involves) noexcept {
     // Contacts not touching the agent keep stale columns, never read (their mask is empty).
     for (int i = 0; i < contacts_.count(); ++i) {
-      mask[i] = 0;
       if (!involves(contacts_[i])) continue;
       // The contact's six columns of Q_a^T, row-major, solved together.
       auto& block = Za[i];
       block = Qa.template middleRows<6>(6 * i).transpose();
       Model::solve_lower_transpose6(d, block.data());
-      for (int r = 0; r < kNv; ++r) {
-        mask[i] |= block.row(r).isZero(0.0) ? Mask{0} : Mask{1} << r;
-      }
     }
   }
 
   // block += Z_i^T D^-1 Z_j over the DoFs in `common`.
+  using Block6 = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
   template <typename Z, typename Dinv>
   static void add_block(const Z& Za, const Dinv& dinv, Mask common, int i, int j,
-                        Eigen::Matrix<double, 6, 6>& block) noexcept {
+                        Block6& block) noexcept {
     for (; common != 0; common &= common - 1) {
       const int r = lowest_bit(common);
       const Eigen::Matrix<double, 6, 1> zi = Za[i].row(r).transpose();
@@ -622,18 +634,18 @@ class CoupledDynamics {
         // dense product, to the bit).
         const Vector6 e = give.diagonal().cwiseInverse();
         const Matrix6 WE = W * e.asDiagonal();
-        Gamma_.template block<6, 6>(6 * i, 6 * i).noalias() += WE * W.transpose();
+        factor_.lower_block(i, i).noalias() += WE * W.transpose();
         anchor_.template segment<6>(6 * i).noalias() = W * e.cwiseProduct(a);
       } else {
         const Matrix6 E = give.inverse();  // fixed 6 x 6: no heap
-        Gamma_.template block<6, 6>(6 * i, 6 * i).noalias() += W * E * W.transpose();
+        factor_.lower_block(i, i).noalias() += W * E * W.transpose();
         anchor_.template segment<6>(6 * i).noalias() = W * (E * a);
       }
     }
   }
 
   void factorize() noexcept {
-    factor_.compute(Gamma_, kRankTolerance);
+    factor_.compute(kRankTolerance);
     dropped_pivots_ = factor_.dropped_pivots();
   }
 
@@ -648,9 +660,9 @@ class CoupledDynamics {
   using ContactColumns = std::array<Eigen::Matrix<double, kNv, 6, Eigen::RowMajor>, kMaxContacts>;
   ContactColumns<kNvH> ZH_;
   ContactColumns<kNvR> ZR_;
-  std::array<Mask, kMaxContacts> maskH_{}, maskR_{};  // DoFs where each contact's Z is not zero
-  std::array<Mask, kMaxContacts> qr_columns_{};       // R's DoFs where its Q_R rows are not zero
-  RowsMatrix Gamma_;
+  // Each contact's support (support()): the DoFs of H and of R where its rows of Q_a and its
+  // columns of Z_a may be non-zero.
+  std::array<Mask, kMaxContacts> maskH_{}, maskR_{};
   ConstraintFactor<kMaxRows> factor_;
   Eigen::Matrix<double, kNvH, 1> uH_;  // M_H^-1 h_H
   DofsR uR_;                           // M_R^-1 (h_R - known force)

@@ -48,8 +48,9 @@ class DualActiveSetQp {
   struct Result {
     Status status = Status::kOptimal;
     int iterations = 0;
-    int active = 0;  // constraints active at the answer
-    int warm = 0;    // of the last answer's active set, those it started from
+    int active = 0;          // constraints active at the answer
+    int warm = 0;            // of the last answer's active set, those it started from
+    bool first_try = false;  // the last answer's active set was the answer (no factor of G)
   };
 
   // The constraints of the next solve: clear(), then add() each row (at most M). A key (>= 0)
@@ -85,12 +86,6 @@ class DualActiveSetQp {
   Result solve(const MatrixN& G, const VectorN& g, VectorN& x, int max_iterations = 200,
                double tolerance = 1e-9) noexcept {
     Result res;
-    llt_.compute(G);
-    if (llt_.info() != Eigen::Success) {
-      res.status = Status::kNotPositiveDefinite;
-      return res;
-    }
-    x = -llt_.solve(g);
     q_ = 0;
     active_flag_.fill(false);
     auto finish = [&](Status st, int it) {
@@ -110,10 +105,17 @@ class DualActiveSetQp {
       return res;
     };
     const int last = last_active_set();
-    if (last > 0 && optimal_on_last_active_set(last, g, x, tolerance)) {
+    if (last > 0 && optimal_on_last_active_set(last, G, g, x, tolerance)) {
       res.warm = q_;
+      res.first_try = true;
       return finish(Status::kOptimal, 0);
     }
+    llt_.compute(G);
+    if (llt_.info() != Eigen::Success) {
+      res.status = Status::kNotPositiveDefinite;
+      return res;
+    }
+    x = -llt_.solve(g);
     inverse_transpose_of_factor();
     if (last > 0) res.warm = start_from_last_active_set(last, g, x);
     for (int it = 0;; ++it) {
@@ -248,47 +250,110 @@ class DualActiveSetQp {
     return q;
   }
 
-  // The warm start's first try, before J: if the last answer's active set (those of it this
-  // solve has) is this problem's too, the minimizer with them as equalities meets every other
-  // constraint and its multipliers are >= 0, which the KKT conditions make the optimum. With
-  // V = L^-1 N_A: V^T V u = b_A + V^T L^-1 g and x = L^-T (V u - L^-1 g). V^T V = R^T R, R the
-  // method's own factor of the set, so a pivot at the method's floor is a dependent
-  // constraint. Then, or with a negative multiplier or a violated constraint, false: the solve
-  // goes the method's way, which drops and adds. On the feet this holds on almost every tick,
-  // and such a tick forms neither J nor a reflection.
-  bool optimal_on_last_active_set(int q, const VectorN& g, VectorN& x, double tolerance) noexcept {
+  // The warm start's first try, before any factor of G: if the last answer's active set (those
+  // of it this solve has) is this problem's too, the minimizer with them as equalities meets
+  // every other constraint and its multipliers are >= 0, which the KKT conditions make the
+  // optimum. The set's bounds fix their variables, so the minimizer is that of the problem
+  // in the free ones F alone, with the set's rows r: G_FF x_F + g'_F = N_rF u, N_rF^T x_F = b'_r
+  // (g' and b' with the fixed variables' terms moved over). With G_FF = L L^T and
+  // V = L^-1 N_rF: V^T V u = b' + V^T L^-1 g' and x_F = L^-T (V u - L^-1 g'); V^T V = R^T R, R
+  // the method's own factor of the set, so a pivot at the method's floor is a dependent
+  // constraint. A bound's multiplier is the gradient's component along its normal, G x + g -
+  // N_r u. Then, or with a negative multiplier or a violated constraint, false: the solve goes
+  // the method's way, which drops and adds. On the feet this holds on almost every tick, and
+  // such a tick factorizes G only on its free variables (14 of 23 where 9 torques are at their
+  // limits) and forms neither J nor a reflection.
+  bool optimal_on_last_active_set(int q, const MatrixN& G, const VectorN& g, VectorN& x,
+                                  double tolerance) noexcept {
+    std::array<bool, N> fixed{};
+    std::array<int, N> rows;  // positions in last_set_ of its rows
+    int nr = 0;
     for (int k = 0; k < q; ++k) {
       const int i = last_set_[k];
-      V_.col(k) = normal(i);
       active_[k] = i;
       active_flag_[i] = true;
+      if (!is_bound(i)) {
+        rows[nr++] = k;
+        continue;
+      }
+      const int j = bound_variable(i);
+      if (fixed[j]) {  // both bounds of one variable: the method decides
+        for (int a = 0; a <= k; ++a) active_flag_[active_[a]] = false;
+        return false;
+      }
+      fixed[j] = true;
+      x(j) = is_upper(i) ? upper_(j) : lower_(j);
     }
     auto reject = [&] {
       for (int k = 0; k < q; ++k) active_flag_[active_[k]] = false;
       return false;
     };
-    const auto L = llt_.matrixL();
-    L.solveInPlace(V_.leftCols(q));
-    VectorN Lg = g;
-    L.solveInPlace(Lg);
-    SmallMatrix S(q, q);
-    S.noalias() = V_.leftCols(q).transpose() * V_.leftCols(q);
-    small_llt_.compute(S);
-    if (small_llt_.info() != Eigen::Success) return reject();
-    for (int a = 0; a < q; ++a) {
-      if (small_llt_.matrixLLT()(a, a) <= kZero * (1.0 + V_.col(a).norm())) return reject();
+    std::array<int, N> free;
+    int nf = 0;
+    for (int j = 0; j < N; ++j) {
+      if (!fixed[j]) free[nf++] = j;
     }
-    SmallVector u(q);
-    for (int a = 0; a < q; ++a) u(a) = bound_value(active_[a]);
-    u.noalias() += V_.leftCols(q).transpose() * Lg;
-    small_llt_.solveInPlace(u);
-    if (u.minCoeff() < 0.0) return reject();
-    VectorN y = -Lg;
-    y.noalias() += V_.leftCols(q) * u;
-    llt_.matrixU().solveInPlace(y);
-    if (next_constraint(y, tolerance) >= 0) return reject();
-    x = y;
-    u_.head(q) = u;
+    if (nr > nf) return reject();
+    // G is read in its lower triangle only, as its LLT reads it (the caller may leave the
+    // upper one empty), and so is G_FF.
+    SmallMatrix& GF = reduced_;
+    GF.resize(nf, nf);
+    SmallVector gF(nf);
+    for (int a = 0; a < nf; ++a) {
+      const int ja = free[a];
+      for (int c = a; c < nf; ++c) GF(c, a) = G(free[c], ja);
+      double v = g(ja);
+      for (int j = 0; j < N; ++j) {
+        if (fixed[j]) v += (j > ja ? G(j, ja) : G(ja, j)) * x(j);
+      }
+      gF(a) = v;
+    }
+    SmallMatrix V(nf, nr);
+    SmallVector u(nr);
+    for (int c = 0; c < nr; ++c) {
+      const int i = active_[rows[c]];
+      double bc = b_(i);
+      for (int j = 0; j < N; ++j) {
+        if (fixed[j]) bc -= N_(j, i) * x(j);
+      }
+      u(c) = bc;
+      for (int a = 0; a < nf; ++a) V(a, c) = N_(free[a], i);
+    }
+    reduced_llt_.compute(GF);
+    if (reduced_llt_.info() != Eigen::Success) return reject();
+    const auto L = reduced_llt_.matrixL();
+    L.solveInPlace(V);
+    L.solveInPlace(gF);  // now L^-1 g'
+    if (nr > 0) {
+      SmallMatrix S(nr, nr);
+      S.noalias() = V.transpose() * V;
+      small_llt_.compute(S);
+      if (small_llt_.info() != Eigen::Success) return reject();
+      for (int a = 0; a < nr; ++a) {
+        if (small_llt_.matrixLLT()(a, a) <= kZero * (1.0 + V.col(a).norm())) return reject();
+      }
+      u.noalias() += V.transpose() * gF;
+      small_llt_.solveInPlace(u);
+      if (u.minCoeff() < 0.0) return reject();
+    }
+    SmallVector y = -gF;
+    if (nr > 0) y.noalias() += V * u;
+    reduced_llt_.matrixU().solveInPlace(y);
+    for (int a = 0; a < nf; ++a) x(free[a]) = y(a);
+    // The bounds' multipliers, from the gradient less the rows' part: along a lower bound's
+    // normal e_j, along an upper one's -e_j.
+    VectorN r = g;
+    r.noalias() += G.template selfadjointView<Eigen::Lower>() * x;
+    for (int c = 0; c < nr; ++c) r.noalias() -= u(c) * N_.col(active_[rows[c]]);
+    for (int c = 0; c < nr; ++c) u_(rows[c]) = u(c);
+    for (int k = 0; k < q; ++k) {
+      const int i = active_[k];
+      if (!is_bound(i)) continue;
+      const double mu = is_upper(i) ? -r(bound_variable(i)) : r(bound_variable(i));
+      if (mu < 0.0) return reject();
+      u_(k) = mu;
+    }
+    if (next_constraint(x, tolerance) >= 0) return reject();
     q_ = q;
     return true;
   }
@@ -446,10 +511,12 @@ class DualActiveSetQp {
   VectorN upper_ = VectorN::Constant(kInf);
   std::array<bool, kCount> active_flag_{};
   Eigen::LLT<MatrixN> llt_;
-  // The warm start's first try (optimal_on_last_active_set): L^-1 N_A, and V^T V's factor.
+  // The warm start's first try (optimal_on_last_active_set): G on the free variables and its
+  // factor, and V^T V's.
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
   using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>;
-  MatrixN V_;
+  SmallMatrix reduced_;
+  Eigen::LLT<SmallMatrix> reduced_llt_;
   Eigen::LLT<SmallMatrix> small_llt_;
   MatrixN J_;                    // L^-T Q
   MatrixN R_ = MatrixN::Zero();  // upper triangular, q x q in use

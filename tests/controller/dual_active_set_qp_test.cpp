@@ -267,6 +267,66 @@ TEST(DualActiveSetQp, BoundsAsBoundsGiveTheAnswerOfTheSameBoundsAsRows) {
   EXPECT_LT(warm_total, cold_total) << "warm " << warm_total << " cold " << cold_total;
 }
 
+// The warm start's first try solves the last active set's problem on the variables its bounds
+// leave free, and reads G in its lower triangle only, as the controller gives it: with many
+// torques at their bounds, the same problem again is solved in no iteration, and a moved
+// gradient too, each to the cold answer with the full G.
+TEST(DualActiveSetQp, AWarmStartOnBoundsReadsGsLowerTriangleAndGivesTheColdAnswer) {
+  std::mt19937 rng(31);
+  std::normal_distribution<double> n;
+  int bounds_at_answer = 0, first_try = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const int rows = 20;
+    Problem p = random_problem(rng, rows);
+    VectorN lower, upper;
+    for (int j = 0; j < kN; ++j) {
+      lower(j) = -0.2 - 0.2 * std::abs(n(rng));  // x = 0 stays feasible
+      upper(j) = 0.2 + 0.2 * std::abs(n(rng));
+    }
+    auto load = [&](Qp& qp) {
+      qp.clear();
+      for (int i = 0; i < rows; ++i) ASSERT_TRUE(qp.add(p.N.col(i), p.b(i), i));
+      qp.set_bounds(lower, upper);
+    };
+    const MatrixN G_lower = p.G.triangularView<Eigen::Lower>();
+    auto cold_answer = [&] {
+      Qp cold;
+      load(cold);
+      VectorN x;
+      EXPECT_EQ(cold.solve(p.G, p.g, x, 500).status, Qp::Status::kOptimal);
+      return x;
+    };
+    Qp qp;
+    load(qp);
+    VectorN x, x_again;
+    const auto first = qp.solve(G_lower, p.g, x, 500);
+    ASSERT_EQ(first.status, Qp::Status::kOptimal) << "trial " << trial;
+    const VectorN x_cold = cold_answer();
+    EXPECT_LT((x - x_cold).norm(), 1e-9 * (1.0 + x_cold.norm())) << "trial " << trial;
+    for (int j = 0; j < kN; ++j) {
+      bounds_at_answer += std::abs(x(j) - lower(j)) < 1e-9 || std::abs(x(j) - upper(j)) < 1e-9;
+    }
+    load(qp);
+    const auto again = qp.solve(G_lower, p.g, x_again, 500);
+    ASSERT_EQ(again.status, Qp::Status::kOptimal);
+    EXPECT_TRUE(again.first_try);
+    EXPECT_EQ(again.iterations, 0);
+    EXPECT_EQ(again.warm, first.active);
+    EXPECT_LT((x_again - x_cold).norm(), 1e-9 * (1.0 + x_cold.norm())) << "trial " << trial;
+    for (int j = 0; j < kN; ++j) p.g(j) += 0.01 * n(rng);
+    load(qp);
+    VectorN x_moved;
+    const auto moved = qp.solve(G_lower, p.g, x_moved, 500);
+    ASSERT_EQ(moved.status, Qp::Status::kOptimal);
+    first_try += moved.first_try;
+    const VectorN x_moved_cold = cold_answer();
+    EXPECT_LT((x_moved - x_moved_cold).norm(), 1e-7 * (1.0 + x_moved_cold.norm()))
+        << "trial " << trial;
+  }
+  EXPECT_GT(bounds_at_answer, 30) << "the bounds bind";
+  EXPECT_GT(first_try, 0) << "the moved problems kept their active set";
+}
+
 TEST(DualActiveSetQp, ContradictoryBoundsAreReportedInfeasible) {
   std::mt19937 rng(11);
   const Problem p = random_problem(rng, 0);

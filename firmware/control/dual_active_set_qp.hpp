@@ -59,11 +59,13 @@ class DualActiveSetQp {
     m_ = 0;
     lower_.setConstant(-kInf);
     upper_.setConstant(kInf);
+    bound_scale_.setZero();
   }
   bool add(const VectorN& n, double b, int key = -1) noexcept {
     if (m_ >= M) return false;
     N_.col(m_) = n;
     b_(m_) = b;
+    row_scale_(m_) = 1.0 / (1.0 + std::abs(b));
     key_[m_] = key >= 0 ? key : kNoKey;
     ++m_;
     return true;
@@ -72,6 +74,10 @@ class DualActiveSetQp {
   void set_bounds(const VectorN& lower, const VectorN& upper) noexcept {
     lower_ = lower;
     upper_ = upper;
+    for (int j = 0; j < N; ++j) {  // zero for an infinite bound, never violated
+      bound_scale_(2 * j) = 1.0 / (1.0 + std::abs(lower(j)));
+      bound_scale_(2 * j + 1) = 1.0 / (1.0 + std::abs(upper(j)));
+    }
   }
   int count() const noexcept { return m_; }
   // Forgets the last answer's active set (when the problem changes its meaning).
@@ -88,6 +94,7 @@ class DualActiveSetQp {
     Result res;
     q_ = 0;
     active_flag_.fill(false);
+    full_factor_ = false;  // whether llt_ holds this G's factor
     auto finish = [&](Status st, int it) {
       res.status = st;
       res.iterations = it;
@@ -110,7 +117,7 @@ class DualActiveSetQp {
       res.first_try = true;
       return finish(Status::kOptimal, 0);
     }
-    llt_.compute(G);
+    if (!full_factor_) llt_.compute(G);
     if (llt_.info() != Eigen::Success) {
       res.status = Status::kNotPositiveDefinite;
       return res;
@@ -261,8 +268,8 @@ class DualActiveSetQp {
   // constraint. A bound's multiplier is the gradient's component along its normal, G x + g -
   // N_r u. Then, or with a negative multiplier or a violated constraint, false: the solve goes
   // the method's way, which drops and adds. On the feet this holds on almost every tick, and
-  // such a tick factorizes G only on its free variables (14 of 23 where 9 torques are at their
-  // limits) and forms neither J nor a reflection.
+  // such a tick forms neither J nor a reflection, and with bounds in the set factorizes G only
+  // on its free variables (14 of 23 where 9 torques are at their limits).
   bool optimal_on_last_active_set(int q, const MatrixN& G, const VectorN& g, VectorN& x,
                                   double tolerance) noexcept {
     std::array<bool, N> fixed{};
@@ -294,22 +301,8 @@ class DualActiveSetQp {
       if (!fixed[j]) free[nf++] = j;
     }
     if (nr > nf) return reject();
-    // G is read in its lower triangle only, as its LLT reads it (the caller may leave the
-    // upper one empty), and so is G_FF.
-    SmallMatrix& GF = reduced_;
-    GF.resize(nf, nf);
-    SmallVector gF(nf);
-    for (int a = 0; a < nf; ++a) {
-      const int ja = free[a];
-      for (int c = a; c < nf; ++c) GF(c, a) = G(free[c], ja);
-      double v = g(ja);
-      for (int j = 0; j < N; ++j) {
-        if (fixed[j]) v += (j > ja ? G(j, ja) : G(ja, j)) * x(j);
-      }
-      gF(a) = v;
-    }
     SmallMatrix V(nf, nr);
-    SmallVector u(nr);
+    SmallVector u(nr), gF(nf);
     for (int c = 0; c < nr; ++c) {
       const int i = active_[rows[c]];
       double bc = b_(i);
@@ -319,40 +312,65 @@ class DualActiveSetQp {
       u(c) = bc;
       for (int a = 0; a < nf; ++a) V(a, c) = N_(free[a], i);
     }
-    reduced_llt_.compute(GF);
-    if (reduced_llt_.info() != Eigen::Success) return reject();
-    const auto L = reduced_llt_.matrixL();
-    L.solveInPlace(V);
-    L.solveInPlace(gF);  // now L^-1 g'
-    if (nr > 0) {
-      SmallMatrix S(nr, nr);
-      S.noalias() = V.transpose() * V;
-      small_llt_.compute(S);
-      if (small_llt_.info() != Eigen::Success) return reject();
-      for (int a = 0; a < nr; ++a) {
-        if (small_llt_.matrixLLT()(a, a) <= kZero * (1.0 + V.col(a).norm())) return reject();
+    // The minimizer on the set, with G_FF's factor: G's own when no bound is in the set (kept
+    // for the method's way if this try fails), else that of the free variables' block.
+    auto solve_with = [&](const auto& llt) {
+      const auto L = llt.matrixL();
+      L.solveInPlace(V);
+      L.solveInPlace(gF);  // now L^-1 g'
+      if (nr > 0) {
+        SmallMatrix S(nr, nr);
+        S.noalias() = V.transpose() * V;
+        small_llt_.compute(S);
+        if (small_llt_.info() != Eigen::Success) return false;
+        for (int a = 0; a < nr; ++a) {
+          if (small_llt_.matrixLLT()(a, a) <= kZero * (1.0 + V.col(a).norm())) return false;
+        }
+        u.noalias() += V.transpose() * gF;
+        small_llt_.solveInPlace(u);
+        if (u.minCoeff() < 0.0) return false;
       }
-      u.noalias() += V.transpose() * gF;
-      small_llt_.solveInPlace(u);
-      if (u.minCoeff() < 0.0) return reject();
+      SmallVector y = -gF;
+      if (nr > 0) y.noalias() += V * u;
+      llt.matrixU().solveInPlace(y);
+      for (int a = 0; a < nf; ++a) x(free[a]) = y(a);
+      return true;
+    };
+    if (nf == N) {
+      gF = g;
+      llt_.compute(G);
+      full_factor_ = true;
+      if (llt_.info() != Eigen::Success || !solve_with(llt_)) return reject();
+    } else {
+      // G is read in its lower triangle only, as its LLT reads it (the caller may leave the
+      // upper one empty), and so is G_FF.
+      SmallMatrix& GF = reduced_;
+      GF.resize(nf, nf);
+      for (int a = 0; a < nf; ++a) {
+        const int ja = free[a];
+        for (int c = a; c < nf; ++c) GF(c, a) = G(free[c], ja);
+        double v = g(ja);
+        for (int j = 0; j < N; ++j) {
+          if (fixed[j]) v += (j > ja ? G(j, ja) : G(ja, j)) * x(j);
+        }
+        gF(a) = v;
+      }
+      reduced_llt_.compute(GF);
+      if (reduced_llt_.info() != Eigen::Success || !solve_with(reduced_llt_)) return reject();
+      // The bounds' multipliers, from the gradient less the rows' part: along a lower bound's
+      // normal e_j, along an upper one's -e_j.
+      VectorN r = g;
+      r.noalias() += G.template selfadjointView<Eigen::Lower>() * x;
+      for (int c = 0; c < nr; ++c) r.noalias() -= u(c) * N_.col(active_[rows[c]]);
+      for (int k = 0; k < q; ++k) {
+        const int i = active_[k];
+        if (!is_bound(i)) continue;
+        const double mu = is_upper(i) ? -r(bound_variable(i)) : r(bound_variable(i));
+        if (mu < 0.0) return reject();
+        u_(k) = mu;
+      }
     }
-    SmallVector y = -gF;
-    if (nr > 0) y.noalias() += V * u;
-    reduced_llt_.matrixU().solveInPlace(y);
-    for (int a = 0; a < nf; ++a) x(free[a]) = y(a);
-    // The bounds' multipliers, from the gradient less the rows' part: along a lower bound's
-    // normal e_j, along an upper one's -e_j.
-    VectorN r = g;
-    r.noalias() += G.template selfadjointView<Eigen::Lower>() * x;
-    for (int c = 0; c < nr; ++c) r.noalias() -= u(c) * N_.col(active_[rows[c]]);
     for (int c = 0; c < nr; ++c) u_(rows[c]) = u(c);
-    for (int k = 0; k < q; ++k) {
-      const int i = active_[k];
-      if (!is_bound(i)) continue;
-      const double mu = is_upper(i) ? -r(bound_variable(i)) : r(bound_variable(i));
-      if (mu < 0.0) return reject();
-      u_(k) = mu;
-    }
     if (next_constraint(x, tolerance) >= 0) return reject();
     q_ = q;
     return true;
@@ -407,21 +425,25 @@ class DualActiveSetQp {
   int next_constraint(const VectorN& x, double tolerance) const noexcept {
     int p = -1;
     double worst = -tolerance;
-    auto consider = [&](int i, double slack) {
-      const double s = slack / (1.0 + std::abs(bound_value(i)));
-      if (s < worst) {
-        worst = s;
+    auto consider = [&](int i, double scaled_slack) {
+      if (scaled_slack < worst) {
+        worst = scaled_slack;
         p = i;
       }
     };
     Eigen::Matrix<double, M, 1> nx;
     nx.head(m_).noalias() = N_.leftCols(m_).transpose() * x;
     for (int i = 0; i < m_; ++i) {
-      if (!active_flag_[i]) consider(i, nx(i) - b_(i));
+      if (!active_flag_[i]) consider(i, (nx(i) - b_(i)) * row_scale_(i));
     }
-    for (int i = M; i < kCount; ++i) {
-      // an infinite bound is never violated
-      if (!active_flag_[i] && present(i)) consider(i, slack(i, x));
+    // An infinite bound's scale is zero: its slack, infinite, is never counted (0 * inf would
+    // be NaN, so such a bound is skipped, as present() says).
+    for (int j = 0; j < N; ++j) {
+      const int lo = M + 2 * j, up = lo + 1;
+      if (!active_flag_[lo] && bound_scale_(2 * j) > 0.0)
+        consider(lo, (x(j) - lower_(j)) * bound_scale_(2 * j));
+      if (!active_flag_[up] && bound_scale_(2 * j + 1) > 0.0)
+        consider(up, (upper_(j) - x(j)) * bound_scale_(2 * j + 1));
     }
     return p;
   }
@@ -505,12 +527,17 @@ class DualActiveSetQp {
 
   Eigen::Matrix<double, N, M> N_;
   Eigen::Matrix<double, M, 1> b_;
+  // 1 / (1 + |bound|) of each row and bound (zero for an infinite bound): next_constraint
+  // weighs a slack by its bound's size.
+  Eigen::Matrix<double, M, 1> row_scale_;
+  Eigen::Matrix<double, 2 * N, 1> bound_scale_ = Eigen::Matrix<double, 2 * N, 1>::Zero();
   std::array<int, M> key_{};
   int m_ = 0;
   VectorN lower_ = VectorN::Constant(-kInf);
   VectorN upper_ = VectorN::Constant(kInf);
   std::array<bool, kCount> active_flag_{};
   Eigen::LLT<MatrixN> llt_;
+  bool full_factor_ = false;  // llt_ factorizes this solve's G (its first try made it)
   // The warm start's first try (optimal_on_last_active_set): G on the free variables and its
   // factor, and V^T V's.
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;

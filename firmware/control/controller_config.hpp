@@ -260,10 +260,10 @@ struct ControllerConfig {
   // leans 15-25 degrees.
   double standing_tasks_ramp_s = 1.0;
   // Once standing, the arms' postural weight in the QP times this (1: as the other joints).
-  // At 1 the QP held 17-20 N m on each shoulder roll, squeezing the bar: in the coupled model
+  // At 1 the QP holds 8-14 N m on each shoulder roll, squeezing the bar: in the coupled model
   // (two hand-to-hand welds, not one rigid bar) that squeeze moves the robot, in the plant it
-  // is an internal force of the bar. At 30 the shoulders' roll takes 2-4 N m and the nominal
-  // run's pelvis ends 5.2 degrees from upright instead of 14.4 (docs/simulation.md).
+  // is an internal force of the bar. At 30 the shoulders' roll takes 1-6 N m; at 1 the
+  // nominal run falls at 8.1 s (docs/simulation.md, "The arms' standing weight").
   double standing_arm_posture_weight = 30.0;
 
   // Where the agents are at start: the world pose of each one's anchor contact frame (the

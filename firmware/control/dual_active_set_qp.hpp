@@ -19,9 +19,12 @@
 // next the set barely changes, so a solve costs the set's factorization and the few
 // constraints that enter or leave, where a cold start takes an iteration, with a scan of every
 // constraint, for each active one; and when the set is still the answer, the solve sees that
-// from L^-1 N_A alone, before J (optimal_on_last_active_set). A solve stopped by its iteration cap
-// stops between additions, at an active set the method went through, and the next solve starts from
-// that.
+// on the variables the set's bounds leave free, before J and before any factor of the whole G
+// (optimal_on_last_active_set). A solve stopped by its iteration cap stops between additions,
+// at an active set the method went through, and the next solve starts from that.
+//
+// G is read in its lower triangle only (its Cholesky factorization reads no more): a caller
+// may build just that.
 //
 // Bounds on the variables (l_j <= x_j <= u_j) are bounds, not rows: a bound's slack is one
 // entry of x, its J^T n is a row of J, and its z . n one entry of z, where a row costs a

@@ -275,6 +275,10 @@ class DualActiveSetQp {
   // on its free variables (14 of 23 where 9 torques are at their limits).
   bool optimal_on_last_active_set(int q, const MatrixN& G, const VectorN& g, VectorN& x,
                                   double tolerance) noexcept {
+    auto reject = [&] {
+      for (int k = 0; k < q; ++k) active_flag_[active_[k]] = false;
+      return false;
+    };
     std::array<bool, N> fixed{};
     std::array<int, N> rows;  // positions in last_set_ of its rows
     int nr = 0;
@@ -287,17 +291,10 @@ class DualActiveSetQp {
         continue;
       }
       const int j = bound_variable(i);
-      if (fixed[j]) {  // both bounds of one variable: the method decides
-        for (int a = 0; a <= k; ++a) active_flag_[active_[a]] = false;
-        return false;
-      }
+      if (fixed[j]) return reject();  // both bounds of one variable: the method decides
       fixed[j] = true;
       x(j) = is_upper(i) ? upper_(j) : lower_(j);
     }
-    auto reject = [&] {
-      for (int k = 0; k < q; ++k) active_flag_[active_[k]] = false;
-      return false;
-    };
     std::array<int, N> free;
     int nf = 0;
     for (int j = 0; j < N; ++j) {

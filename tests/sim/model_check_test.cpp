@@ -3,11 +3,8 @@
 // are read with one sign convention). Then their difference is the model's error alone.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
-#include <cstddef>
 #include <memory>
-#include <vector>
 
 #include "pact_icub_model.hpp"
 #include "sit_to_stand_run.hpp"
@@ -83,30 +80,11 @@ TEST(ModelCheck, SeatedTheModelPredictsEveryContactForce) {
   EXPECT_GT(pairs[0][kPartnerHands].rms, 5.0);
 }
 
-// The 95th percentile over the ticks of `state` of the error of model `model`'s joint
-// accelerations (as one vector, the table's quantity).
-double joint_accel_error_p95(const pact::demo::ModelCheck& check, int model, int state) {
-  std::vector<double> e;
-  for (const pact::demo::ModelCheckTick& t : check.ticks) {
-    if (t.state != state) continue;
-    double e2 = 0.0;
-    for (int j = 0; j < t.joints; ++j) {
-      const double d = t.model[model].joint_accel_rad_s2[j] - t.plant.joint_accel_rad_s2[j];
-      e2 += d * d;
-    }
-    e.push_back(std::sqrt(e2));
-  }
-  if (e.empty()) return 0.0;
-  const auto k = static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(e.size()));
-  std::nth_element(e.begin(), e.begin() + k, e.end());
-  return e[static_cast<std::size_t>(k)];
-}
-
 // Leaning (state 2), the robot's shoulders and then its hips rest on their stops, and the model
 // that holds them there (end_stops.hpp) predicts the momentum rate and the joint accelerations
 // better than the controller's, which leaves them free, on the same ticks (measured: 42.6 ->
 // 22.4 N RMS; joint accelerations 906 -> 58 rad/s^2 median, 1347 -> 227 at the 95th
-// percentile). The accelerations are compared at the 95th percentile, not the table's 99th:
+// percentile). The accelerations are compared at the table's 95th percentile, not its 99th:
 // 45 ms into the state both shoulders' pitch strike their stops and bounce on them for about
 // 12 ticks (1.2 % of the state), an impact neither model predicts (errors of 10^3 to 3 10^4
 // rad/s^2 in both), so the 99th percentile falls at the edge of that burst and measures its
@@ -116,10 +94,10 @@ TEST(ModelCheck, LeaningTheJointsOnTheirStopsAreHeldByTheirStops) {
   const pact::demo::ModelCheck check = seated_check(4.0);
   const pact::demo::ModelCheckTable free = pact::demo::model_check_table(check, 0);
   const pact::demo::ModelCheckTable held = pact::demo::model_check_table(check, 3);
-  constexpr int kLinearRate = pact::hal::kNumWrenchSites;
+  constexpr int kLinearRate = pact::hal::kNumWrenchSites, kJointAccel = kLinearRate + 2;
   ASSERT_GT(free[1][kLinearRate].ticks, 500) << "state 2 reached";
   EXPECT_LT(held[1][kLinearRate].rms, 0.7 * free[1][kLinearRate].rms);
-  EXPECT_LT(joint_accel_error_p95(check, 3, 2), 0.3 * joint_accel_error_p95(check, 0, 2));
+  EXPECT_LT(held[1][kJointAccel].p95, 0.3 * free[1][kJointAccel].p95);
 }
 
 // The 10 s run's check, made once for the tests on it.

@@ -8,10 +8,10 @@ namespace pact::demo {
 
 namespace {
 
-double p99(std::vector<double> v) {
+// The q-quantile of v (the smallest value with at least a fraction q of v at or below it).
+double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
-  const std::size_t k =
-      static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(v.size()))) - 1;
+  const std::size_t k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
@@ -61,7 +61,8 @@ ModelCheckTable model_check_table(const ModelCheck& check, int model) {
       if (s.ticks == 0) continue;
       s.rms = std::sqrt(e2 / s.ticks);
       s.plant_rms = std::sqrt(p2 / s.ticks);
-      s.p99 = p99(err);
+      s.p95 = percentile(err, 0.95);
+      s.p99 = percentile(err, 0.99);
     }
   }
   return table;

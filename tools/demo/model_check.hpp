@@ -67,10 +67,10 @@ struct ModelCheck {
   std::vector<ModelCheckTick> ticks;
 };
 
-// One quantity's error over the ticks of one state: RMS and 99th percentile of the error's
-// norm, and the plant's RMS for scale.
+// One quantity's error over the ticks of one state: RMS, 95th and 99th percentiles of the
+// error's norm, and the plant's RMS for scale.
 struct ErrorStats {
-  double rms = 0.0, p99 = 0.0, plant_rms = 0.0;
+  double rms = 0.0, p95 = 0.0, p99 = 0.0, plant_rms = 0.0;
   int ticks = 0;
 };
 
